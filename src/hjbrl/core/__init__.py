@@ -1,0 +1,1 @@
+"""The science: pure, batched numpy. Imports nothing else of hjbrl."""
