@@ -274,7 +274,7 @@ def _step(su: Setup, bt: _Batch, learn: bool = True, explore: bool = True
     else:  # advantage updating, Sec. 4.3
         bu_act = ngnet.dense(su.u_grid, ngnet.features(su.u_grid, su.actions, deriv=False))
         h = np.einsum("blj,bl->bj", ngnet.gather(P["advantage"], fv), fv.b)  # (B, n_u)
-        A_act = h @ bu_act.T
+        A_act = (h[:, None, :] * bu_act[None]).sum(-1)  # no BLAS: same bits in any batch
         best = policies.greedy_index(A_act)
         u_star = su.actions[best]
         u = np.clip(u_star + sigma[:, None] * u_max * bt.n, -u_max, u_max)
@@ -422,7 +422,8 @@ def run_batch(cfg: RunConfig, seeds: Sequence[np.random.SeedSequence], *,
 
     while active.size:
         t_start = bt.k * dt
-        _, r, failed, up, delta = _step(su, bt)
+        with np.errstate(over="ignore", invalid="ignore"):  # divergence is detected below
+            _, r, failed, up, delta = _step(su, bt)
         bt.k += 1
         bt.t_up += dt * up
         bt.ret += dt * r

@@ -34,7 +34,8 @@ def action_cost(u: np.ndarray, c: float, u_max: np.ndarray) -> np.ndarray:
     bounded = np.isfinite(u_max)
     um = np.where(bounded, u_max, 1.0)
     with np.errstate(divide="ignore"):
-        sig = -c * (4.0 * um / np.pi**2) * np.log(np.cos(0.5 * np.pi * u / um))
+        z = np.where(bounded, u / um, 0.0)
+        sig = -c * (4.0 * um / np.pi**2) * np.log(np.cos(0.5 * np.pi * z))
     quad = 0.5 * c * u**2
     return np.where(bounded, sig, quad).sum(axis=1)
 
@@ -88,7 +89,8 @@ def value_gradient_action(dVdx: np.ndarray, gain: np.ndarray, c: float, u_max: n
     if c == 0:
         return u_max * np.sign(drive)
     z = drive / c + sigma[:, None] * n
-    return np.where(np.isfinite(u_max), np.where(np.isfinite(u_max), u_max, 1.0) * sigmoid(z), z)
+    bounded = np.isfinite(u_max)
+    return np.where(bounded, np.where(bounded, u_max, 1.0) * sigmoid(z), z)
 
 
 def greedy_index(A_actions: np.ndarray) -> np.ndarray:
