@@ -103,7 +103,7 @@ class DiscreteACConfig:
     lam: float = 0.8
     eta: float = 1.0
     eta_actor: float = 0.1
-    noise: float = 0.1
+    noise: float = 0.5  # not in the paper: sigma0 of the continuous methods (DEVIATIONS)
 
 
 @dataclass(frozen=True)
