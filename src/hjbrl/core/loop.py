@@ -60,6 +60,7 @@ class Setup:
     model_grid: ngnet.Grid | None
     u_grid: ngnet.Grid | None  # advantage updating: the action axis
     actions: np.ndarray | None  # advantage updating: the action grid (n_a, m)
+    actions_basis: np.ndarray | None  # ... and its u-basis (n_a, u_centres)
     boxes: tuple | None
     steps_per_trial: int
     euler_m: int  # Delta-t of Eq. 13 in control steps
@@ -93,7 +94,7 @@ def setup(cfg: RunConfig) -> Setup:
     tol = cfg.networks.tol
     vgrid = _grid(cfg.networks.value, task.value_grid, low, high, task.periodic, tol)
     p = cfg.policy
-    agrid = mgrid = ugrid = actions = boxes = None
+    agrid = mgrid = ugrid = actions = actions_basis = boxes = None
     if p.method == "actor-critic":
         agrid = _grid(cfg.networks.actor, tuple(vgrid.n), vgrid.low, vgrid.high,
                       task.periodic, tol)
@@ -110,6 +111,7 @@ def setup(cfg: RunConfig) -> Setup:
         um = float(task.u_max[0])
         ugrid = ngnet.make_grid((cfg.advantage.u_centres,), (-um,), (um,), (False,), 1.0, 0.0)
         actions = np.linspace(-um, um, cfg.advantage.n_actions)[:, None]
+        actions_basis = ngnet.dense(ugrid, ngnet.features(ugrid, actions, deriv=False))
     if p.method == "discrete-ac":
         if task.m != 1:
             raise ValueError("policy.method: the discrete actor-critic needs one action")
@@ -121,7 +123,8 @@ def setup(cfg: RunConfig) -> Setup:
     steps = int(round(cfg.trial.duration / dt))
     euler_m = int(round((cfg.value.euler_dt or dt) / dt))
     V_term = values.terminal_value(cfg.value.tau, task.terminal_reward, task.terminal_duration)
-    return Setup(cfg, task, vgrid, agrid, mgrid, ugrid, actions, boxes, steps, euler_m, V_term)
+    return Setup(cfg, task, vgrid, agrid, mgrid, ugrid, actions, actions_basis, boxes, steps,
+                 euler_m, V_term)
 
 
 # ---------------------------------------------------------------------------------------
@@ -272,7 +275,7 @@ def _step(su: Setup, bt: _Batch, learn: bool = True, explore: bool = True
         gain = (task.gain(x) if p.gain == "exact" else _learned_gain(su, P["model"], x))
         u = policies.value_gradient_action(dVdx, gain, p.c, u_max, sigma, bt.n)
     else:  # advantage updating, Sec. 4.3
-        bu_act = ngnet.dense(su.u_grid, ngnet.features(su.u_grid, su.actions, deriv=False))
+        bu_act = su.actions_basis
         h = np.einsum("blj,bl->bj", ngnet.gather(P["advantage"], fv), fv.b)  # (B, n_u)
         A_act = (h[:, None, :] * bu_act[None]).sum(-1)  # no BLAS: same bits in any batch
         best = policies.greedy_index(A_act)
