@@ -10,8 +10,8 @@ defaults:
     value: {n: [3, 3, 7, 7]}
     actor: {n: [3, 3, 7, 7]}
     model: {n: [2, 2, 3, 2, 2]}
-  trial: {duration: 2.0}
-  stop: {max_trials: 2}
+  trial: {duration: 3.0, success_time: 1.0}
+  stop: {successes: 2, max_trials: 3}
 conditions:
   vg-exact:
     policy: {method: value-gradient, gain: exact}

@@ -7,8 +7,9 @@ seeds: 2
 root_seed: 20000
 defaults:
   task: {name: pendulum}
-  trial: {duration: 2.0}
-  stop: {max_trials: 3}
+  # Short trials and a low bar, so some runs reach the criterion and some are censored.
+  trial: {duration: 5.0, success_time: 1.5}
+  stop: {successes: 2, max_trials: 6}
 conditions:
   actor-critic:
     policy: {method: actor-critic}

@@ -384,3 +384,56 @@ def write_eval(exp_dir: Path, n: int, rows: Iterable[Mapping[str, Any]]) -> Path
     path = Path(exp_dir) / EVAL_FILE
     write_atomic(path, csv_text(eval_columns(n), rows))
     return path
+
+
+# --- provenance -----------------------------------------------------------------------
+
+
+def git_commit() -> dict[str, Any] | None:
+    """The commit (and dirty flag) of the checkout hjbrl runs from, if it runs from one."""
+    import subprocess
+
+    import hjbrl
+
+    pkg = Path(hjbrl.__file__).resolve().parent
+
+    def git(*args: str) -> str:
+        return subprocess.run(["git", "-C", str(pkg), *args], capture_output=True, text=True,
+                              check=True, timeout=10).stdout.strip()
+
+    try:
+        top = Path(git("rev-parse", "--show-toplevel"))
+        if (top / "src" / "hjbrl" / "__init__.py").resolve() != pkg / "__init__.py":
+            return None  # e.g. a wheel installed in a venv that sits inside some repo
+        return {"commit": git("rev-parse", "HEAD"),
+                "dirty": bool(git("status", "--porcelain", "--untracked-files=no"))}
+    except (OSError, subprocess.SubprocessError):
+        return None
+
+
+def manifest(spec: Any, *, argv: Sequence[str], started: str, workers: int, executor: str
+             ) -> dict[str, Any]:
+    """The provenance part of manifest.json (run statuses and end time are added later)."""
+    import platform
+    import sys
+
+    import hjbrl
+
+    return {
+        "hjbrl_manifest": 1,
+        "experiment": spec.name,
+        "spec_fingerprint": spec.fingerprint(),
+        "spec_source": spec.source,
+        "root_seed": spec.root_seed,
+        "command": list(argv),
+        "versions": {"hjbrl": hjbrl.__version__, "numpy": np.__version__,
+                     "python": platform.python_version()},
+        "platform": platform.platform(),
+        "executable": sys.executable,
+        "git": git_commit(),
+        "workers": workers,
+        "executor": executor,
+        "started": started,
+        "ended": None,
+        "wall_s": None,
+    }
