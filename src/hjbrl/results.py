@@ -105,13 +105,11 @@ def _fsync_dir(path: Path) -> None:
         os.close(fd)
 
 
-def check_writable(path: Path) -> None:
-    """Create ``path`` if needed and prove a file can be written there (raises OSError)."""
-    path = Path(path)
-    path.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path, prefix=".hjbrl-probe.")
-    os.close(fd)
-    os.unlink(tmp)
+def remove_stale_temps(folder: Path) -> None:
+    """Delete temp files a killed writer left behind (``.<name>.<random>.tmp``)."""
+    for tmp in Path(folder).rglob(".*.tmp"):
+        with contextlib.suppress(FileNotFoundError):
+            tmp.unlink()
 
 
 # --- CSV ------------------------------------------------------------------------------

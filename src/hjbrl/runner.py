@@ -24,7 +24,6 @@ import math
 import multiprocessing
 import os
 import shutil
-import sys
 import tempfile
 import threading
 import time
@@ -240,8 +239,9 @@ def single_threaded_env() -> Iterator[None]:
 
 
 def _start_method() -> str:
-    methods = multiprocessing.get_all_start_methods()
-    return "forkserver" if "forkserver" in methods and sys.platform == "linux" else "spawn"
+    """Spawn: a fresh interpreter per worker that inherits the environment at its start
+    (a forkserver keeps the environment of whenever it was first started)."""
+    return "spawn"
 
 
 @contextlib.contextmanager
@@ -508,6 +508,7 @@ def execute(spec: Spec, runs: Sequence[Run], out: Path, *, workers: int = 1,
     if force and exp.exists():
         shutil.rmtree(exp)
     exp.mkdir(parents=True, exist_ok=True)
+    results.remove_stale_temps(exp)
     results.write_atomic(exp / results.SPEC_FILE, spec.resolved_yaml())
     started, t0 = _now(), time.perf_counter()
     names = [c.name for c in spec.conditions]

@@ -75,90 +75,103 @@ class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", strict=True)
 
 
+def _default(cls: type, name: str) -> Any:
+    """The dataclass field's default, so the models' defaults cannot drift from the core's
+    (only keys a spec sets are used as overrides; see ``model_dump(exclude_unset=True)``)."""
+    f = {f.name: f for f in dataclasses.fields(cls)}[name]
+    if f.default_factory is not dataclasses.MISSING:
+        return Field(default_factory=lambda: _plain(f.default_factory()))
+    return _plain(f.default)
+
+
+def _plain(v: Any) -> Any:
+    return [_plain(x) for x in v] if isinstance(v, tuple) else v
+
+
 class GridModel(_Strict):
     """:class:`hjbrl.core.config.GridSpec`."""
 
-    n: list[int]
-    low: list[float] | None = None
-    high: list[float] | None = None
-    width: float = 1.0
+    n: list[int] | None = None  # None: the task's default grid (required by GridSpec)
+    low: list[float] | None = _default(core_config.GridSpec, "low")
+    high: list[float] | None = _default(core_config.GridSpec, "high")
+    width: float = _default(core_config.GridSpec, "width")
 
 
 class TaskModel(_Strict):
     """:class:`hjbrl.core.config.TaskConfig`."""
 
-    name: str = "pendulum"
-    reward: str | None = None
-    params: dict[str, Any] = Field(default_factory=dict)
+    name: str = _default(core_config.TaskConfig, "name")
+    reward: str | None = _default(core_config.TaskConfig, "reward")
+    params: dict[str, Any] = _default(core_config.TaskConfig, "params")
 
 
 class ValueModel(_Strict):
     """:class:`hjbrl.core.config.ValueConfig`."""
 
-    rule: str = "eligibility"
-    tau: float = 1.0
-    kappa: float = 0.1
-    eta: float = 1.0
-    euler_dt: float | None = None
+    rule: str = _default(core_config.ValueConfig, "rule")
+    tau: float = _default(core_config.ValueConfig, "tau")
+    kappa: float = _default(core_config.ValueConfig, "kappa")
+    eta: float = _default(core_config.ValueConfig, "eta")
+    euler_dt: float | None = _default(core_config.ValueConfig, "euler_dt")
 
 
 class PolicyModel(_Strict):
     """:class:`hjbrl.core.config.PolicyConfig`."""
 
-    method: str = "value-gradient"
-    gain: str = "exact"
-    c: float = 0.1
-    tau_n: float = 1.0
-    sigma0: float = 0.5
-    V0: float = 0.0
-    V1: float = 1.0
-    eta_actor: float = 5.0
-    eta_model: float = 10.0
+    method: str = _default(core_config.PolicyConfig, "method")
+    gain: str = _default(core_config.PolicyConfig, "gain")
+    c: float = _default(core_config.PolicyConfig, "c")
+    tau_n: float = _default(core_config.PolicyConfig, "tau_n")
+    sigma0: float = _default(core_config.PolicyConfig, "sigma0")
+    V0: float = _default(core_config.PolicyConfig, "V0")
+    V1: float = _default(core_config.PolicyConfig, "V1")
+    eta_actor: float = _default(core_config.PolicyConfig, "eta_actor")
+    eta_model: float = _default(core_config.PolicyConfig, "eta_model")
 
 
 class DiscreteModel(_Strict):
     """:class:`hjbrl.core.config.DiscreteACConfig`."""
 
-    boxes: list[int] = Field(default_factory=lambda: [30, 30])
-    gamma: float = 0.98
-    lam: float = 0.8
-    eta: float = 1.0
-    eta_actor: float = 0.1
-    noise: float = 0.1
+    boxes: list[int] = _default(core_config.DiscreteACConfig, "boxes")
+    gamma: float = _default(core_config.DiscreteACConfig, "gamma")
+    lam: float = _default(core_config.DiscreteACConfig, "lam")
+    eta: float = _default(core_config.DiscreteACConfig, "eta")
+    eta_actor: float = _default(core_config.DiscreteACConfig, "eta_actor")
+    noise: float = _default(core_config.DiscreteACConfig, "noise")
 
 
 class AdvantageModel(_Strict):
     """:class:`hjbrl.core.config.AdvantageConfig`."""
 
-    eta: float = 1.0
-    eta_norm: float = 1.0
-    n_actions: int = 21
-    u_centres: int = 5
+    eta: float = _default(core_config.AdvantageConfig, "eta")
+    eta_norm: float = _default(core_config.AdvantageConfig, "eta_norm")
+    n_actions: int = _default(core_config.AdvantageConfig, "n_actions")
+    u_centres: int = _default(core_config.AdvantageConfig, "u_centres")
 
 
 class NetworksModel(_Strict):
     """:class:`hjbrl.core.config.NetworksConfig`."""
 
-    value: GridModel | None = None
-    actor: GridModel | None = None
-    model: GridModel | None = None
-    tol: float = 1e-6
+    value: GridModel | None = _default(core_config.NetworksConfig, "value")
+    actor: GridModel | None = _default(core_config.NetworksConfig, "actor")
+    model: GridModel | None = _default(core_config.NetworksConfig, "model")
+    tol: float = _default(core_config.NetworksConfig, "tol")
 
 
 class TrialModel(_Strict):
     """:class:`hjbrl.core.config.TrialConfig`."""
 
-    duration: float = 20.0
-    dt: float = 0.02
-    x0: list[float] | None = None
-    success_time: float = 10.0
+    duration: float = _default(core_config.TrialConfig, "duration")
+    dt: float = _default(core_config.TrialConfig, "dt")
+    x0: list[float] | None = _default(core_config.TrialConfig, "x0")
+    success_time: float = _default(core_config.TrialConfig, "success_time")
 
 
 class StopModel(_Strict):
     """:class:`hjbrl.core.config.StopConfig`."""
 
-    successes: int = 10
-    max_trials: int = 500
+    successes: int = _default(core_config.StopConfig, "successes")
+    max_trials: int = _default(core_config.StopConfig, "max_trials")
 
 
 class RunModel(_Strict):
@@ -289,8 +302,9 @@ class Spec:
                     or fnmatch.fnmatchcase(c.name, pattern)]
             if not hits:
                 names = [c.name for c in self.conditions]
+                bases = list(dict.fromkeys(c.base for c in self.conditions if c.base))
                 raise SpecError(self.source, "--only",
-                                f"no condition {pattern!r}{_suggest(pattern, names)}; "
+                                f"no condition {pattern!r}{_suggest(pattern, bases + names)}; "
                                 f"conditions: {', '.join(names)}")
             chosen.extend(c for c in hits if c not in chosen)
         return tuple(c for c in self.conditions if c in chosen)
@@ -776,15 +790,14 @@ def _build(name: str, merged: dict[str, Any], origin: _Origin, where: _Locator) 
                           f"{', '.join(tasks.TASKS)}", context)
     full = _merge(core_config.paper_defaults(task_name), merged)
     try:
+        task = tasks.make(task_name, **(full.get("task", {}).get("params") or {}))
+    except (TypeError, ValueError) as exc:
+        raise where.error(origin.path("task.params"), str(exc), context) from None
+    _fill_grids(full, task)
+    try:
         cfg = core_config.from_dict(full)
     except ConfigError as exc:
         raise where.error(origin.path(exc.key), exc.message, context) from None
-    except TypeError as exc:  # e.g. a grid without n
-        raise where.error(origin.path("networks"), str(exc), context) from None
-    try:
-        task = tasks.make(task_name, **cfg.task.params)
-    except (TypeError, ValueError) as exc:
-        raise where.error(origin.path("task.params"), str(exc), context) from None
     if cfg.task.reward is not None and cfg.task.reward not in task.rewards:
         raise where.error(origin.path("task.reward"), f"unknown reward {cfg.task.reward!r} "
                           f"for task {task_name!r}{_suggest(cfg.task.reward, task.rewards)}; "
@@ -803,7 +816,33 @@ def _build(name: str, merged: dict[str, Any], origin: _Origin, where: _Locator) 
             raise where.error(origin.path(f"networks.{net}.n"), f"has {len(grid.n)} entries; "
                               f"the {net} network of task {task_name!r} spans {n_dims} "
                               "dimensions", context)
+    from hjbrl.core import loop
+
+    try:  # the core's own check of the combination (bounded actions, grid sizes, ...)
+        loop.setup(cfg)
+    except (ConfigError, ValueError) as exc:
+        key = getattr(exc, "key", None)
+        message = getattr(exc, "message", str(exc))
+        m = re.match(r"^([A-Za-z_]+(?:\.[A-Za-z_0-9]+)+): (.*)$", message)
+        if key is None and m:
+            key, message = m.groups()
+        raise where.error(origin.path(key) if key else ("conditions", origin.base),
+                          message, context) from None
     return cfg
+
+
+def _fill_grids(full: dict[str, Any], task: Any) -> None:
+    """A grid given without ``n`` (e.g. only its width) takes the task's default centres:
+    the value grid's for the actor, the task's model grid for the model."""
+    nets = full.get("networks") or {}
+    value = nets.get("value")
+    value_n = list(value["n"]) if value and value.get("n") else list(task.value_grid)
+    defaults = {"value": list(task.value_grid), "actor": value_n,
+                "model": list(task.model_grid)}
+    for net, n in defaults.items():
+        grid = nets.get(net)
+        if isinstance(grid, dict) and grid.get("n") is None:
+            grid["n"] = n
 
 
 def field_names(cls: type) -> list[str]:
