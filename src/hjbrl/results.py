@@ -427,6 +427,8 @@ def manifest(spec: Any, *, argv: Sequence[str], started: str, workers: int, exec
         "versions": {"hjbrl": hjbrl.__version__, "numpy": np.__version__,
                      "python": platform.python_version()},
         "platform": platform.platform(),
+        "environment": {k: v for k, v in sorted(os.environ.items())
+                        if k.startswith("HJBRL_")},
         "executable": sys.executable,
         "git": git_commit(),
         "workers": workers,

@@ -285,7 +285,7 @@ def dask_executor(workers: int, address: str | None) -> Iterator[cf.Executor]:
 def import_dask() -> None:
     """Fail early (exit 2) when ``--executor dask`` is asked for without Dask installed."""
     try:
-        importlib.import_module("distributed")
+        from distributed import Client, LocalCluster  # noqa: F401
     except ImportError:
         raise RunnerError("--executor dask needs Dask: pip install 'hjbrl[dask]'") from None
 
