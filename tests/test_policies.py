@@ -89,3 +89,11 @@ def test_noise_filter_unit_stationary_variance():
 def test_noise_scale_hand_values():
     V = np.array([-1.0, 0.0, 0.5, 1.0, 2.0])
     np.testing.assert_allclose(policies.noise_scale(V, 0.5, 0.0, 1.0), [0.5, 0.5, 0.25, 0, 0])
+
+
+def test_greedy_index_ties_go_to_smallest_action():
+    actions = np.linspace(-5, 5, 11)[:, None]
+    A = np.zeros((3, 11))
+    A[1, 2] = 1.0
+    A[2, [0, 9]] = 2.0  # tie between -5 and +4: +4 is smaller
+    assert policies.greedy_index(A, actions).tolist() == [5, 2, 9]

@@ -278,7 +278,7 @@ def _step(su: Setup, bt: _Batch, learn: bool = True, explore: bool = True
         bu_act = su.actions_basis
         h = np.einsum("blj,bl->bj", ngnet.gather(P["advantage"], fv), fv.b)  # (B, n_u)
         A_act = (h[:, None, :] * bu_act[None]).sum(-1)  # no BLAS: same bits in any batch
-        best = policies.greedy_index(A_act)
+        best = policies.greedy_index(A_act, su.actions)
         u_star = su.actions[best]
         u = np.clip(u_star + sigma[:, None] * u_max * bt.n, -u_max, u_max)
 

@@ -93,6 +93,13 @@ def value_gradient_action(dVdx: np.ndarray, gain: np.ndarray, c: float, u_max: n
     return np.where(bounded, np.where(bounded, u_max, 1.0) * sigmoid(z), z)
 
 
-def greedy_index(A_actions: np.ndarray) -> np.ndarray:
-    """Index of the best action on the action grid (advantage updating, Sec. 4.3)."""
-    return np.argmax(A_actions, axis=1)
+def greedy_index(A_actions: np.ndarray, actions: np.ndarray) -> np.ndarray:
+    """Index of the best action on the action grid (advantage updating, Sec. 4.3).
+
+    Ties (e.g. the all-zero initial A) go to the action of smallest |u|, not to the
+    first grid point, which would bias the untrained policy to -u_max.
+    """
+    best = A_actions.max(axis=1, keepdims=True)
+    tied = A_actions >= best
+    size = np.abs(actions).sum(axis=1)
+    return np.argmin(np.where(tied, size[None, :], np.inf), axis=1)
