@@ -153,7 +153,7 @@ def _settings(overrides: dict, prefix: str = "") -> str:
             items.append(_settings(v, key + "."))
         else:
             items.append(f"{key}={v}")
-    return " ".join(i for i in items if i)
+    return "\n".join(i for i in items if i)
 
 
 def _summary_table(name: str, rows: list[dict[str, str]]) -> Table:
@@ -232,11 +232,10 @@ def run(
         if len(set(names)) != len(names):
             raise runner.RunnerError(f"two specs share the name {names!r}: they would write "
                                      "the same folder; run them separately")
-        if not dry_run:
-            for s, _ in plans:
-                runner.check_out(out, s, force)
-            if executor == "dask":
-                runner.import_dask()
+        for s, _ in plans:
+            runner.check_out(out, s, force)
+        if executor == "dask" and not dry_run:
+            runner.import_dask()
     except BAD_INPUT as exc:
         _fail(exc)
 

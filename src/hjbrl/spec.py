@@ -583,6 +583,12 @@ def _pydantic_error(exc: ValidationError, where: _Locator) -> SpecError:
                            f"{', '.join(valid)}")
     if kind == "missing":
         return where.error(loc, "required")
+    ctx = err.get("ctx") or {}
+    bounds = {"greater_than_equal": ">=", "greater_than": ">", "less_than_equal": "<=",
+              "less_than": "<"}
+    if kind in bounds:
+        limit = next(iter(ctx.values()), "?")
+        return where.error(loc, f"must be {bounds[kind]} {limit}, got {err.get('input')!r}")
     got = err.get("input")
     shown = repr(got) if not isinstance(got, dict | list) or len(repr(got)) < 60 else \
         type(got).__name__
