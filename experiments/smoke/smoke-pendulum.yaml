@@ -8,7 +8,7 @@ root_seed: 20000
 defaults:
   task: {name: pendulum}
   # Short trials and a low bar, so some runs reach the criterion and some are censored.
-  trial: {duration: 5.0, success_time: 1.5}
+  trial: {duration: 5.0, success_time: 1.0}
   stop: {successes: 2, max_trials: 6}
 conditions:
   actor-critic:
