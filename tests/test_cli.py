@@ -108,6 +108,18 @@ def test_plot_skips_unregistered_figure_plots_with_a_warning(tiny_spec, tmp_path
     assert r.exit_code == 0 and "'fig99' is not a registered plot yet" in r.stderr
 
 
+def test_plot_registry_reads_only_results_and_takes_in_the_paper_figures():
+    from hjbrl import plots
+
+    assert {"learning-curves", "trials-to-criterion"} <= set(plots.registry())
+    figures = plots._figures_module()
+    if figures is not None:
+        assert set(figures.FIGURES) <= set(plots.registry())
+    # plots never import the runner (and so never learn)
+    source = Path(plots.__file__).read_text()
+    assert "runner" not in source.split('"""', 2)[2]
+
+
 # --- bad input: one line, names the file and the key, exit 2, nothing written ---------
 
 GOOD = TINY

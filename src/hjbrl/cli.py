@@ -92,33 +92,31 @@ def _load_all(refs: list[str], sets: list[str], max_trials: int | None = None
 
 
 def _select(specs: list[spec.Spec], only: list[str]) -> list[tuple[spec.Spec, tuple[str, ...]]]:
-    """Each spec with the --only patterns that match it; a pattern matching nothing in any
-    spec is bad input. Specs matching none of the patterns are dropped."""
+    """Each spec with the --only patterns that match it. One spec: every pattern must match
+    (the error suggests a name). Several: every pattern must match in at least one of them,
+    and specs that match none of the patterns are left out."""
     if not only:
         return [(s, ()) for s in specs]
-    chosen: list[tuple[spec.Spec, tuple[str, ...]]] = []
-    used: set[str] = set()
-    for s in specs:
-        mine = []
-        for pattern in only:
-            try:
-                s.select([pattern])
-            except SpecError:
-                continue
-            mine.append(pattern)
-            used.add(pattern)
-        if mine:
-            chosen.append((s, tuple(mine)))
+    if len(specs) == 1:
+        specs[0].select(only)  # raises SpecError naming the unmatched pattern
+        return [(specs[0], tuple(only))]
+
+    def matches(s: spec.Spec, pattern: str) -> bool:
+        try:
+            s.select([pattern])
+        except SpecError:
+            return False
+        return True
+
     for pattern in only:
-        if pattern not in used:
-            try:
-                specs[0].select([pattern]) if len(specs) == 1 else None
-            except SpecError as exc:
-                _fail(exc)
+        if not any(matches(s, pattern) for s in specs):
             names = sorted({c.name for s in specs for c in s.conditions})
-            _fail(f"--only: no condition {pattern!r} in {', '.join(s.source for s in specs)}; "
-                  f"conditions: {', '.join(names)}")
-    return chosen
+            raise SpecError(", ".join(s.source for s in specs), "--only",
+                            f"no condition {pattern!r} in any of these specs"
+                            f"{spec._suggest(pattern, names)}; conditions: "
+                            f"{', '.join(names)}")
+    chosen = [(s, tuple(p for p in only if matches(s, p))) for s in specs]
+    return [(s, sel) for s, sel in chosen if sel]
 
 
 def _runs_table(s: spec.Spec, runs: list[runner.Run], exp_dir: Path | None = None) -> Table:
@@ -287,7 +285,7 @@ def validate(
 ) -> None:
     """Check specs without running them (exit 2 on the first bad one)."""
     for s in _load_all(specs, set_ or []):
-        unknown = [p for p in s.plots if p not in plots.PLOTS]
+        unknown = [p for p in s.plots if p not in plots.registry()]
         note = f"; warning: unknown plots {', '.join(unknown)}" if unknown else ""
         typer.echo(f"ok: {s.source}: {s.name}, {len(s.conditions)} conditions x {s.seeds} "
                    f"seeds = {len(s.conditions) * s.seeds} runs{note}")
@@ -355,7 +353,7 @@ def plot(
             for name in unknown:
                 typer.echo(f"warning: {d / results.SPEC_FILE}: plots: {name!r} is not a "
                            f"registered plot yet, skipped (registered: "
-                           f"{', '.join(plots.PLOTS)})", err=True)
+                           f"{', '.join(plots.registry())})", err=True)
             for path in plots.plot(d, names, format_):
                 typer.echo(str(path))
     except BAD_INPUT as exc:

@@ -35,6 +35,25 @@ def register(name: str) -> Callable[[PlotFn], PlotFn]:
     return deco
 
 
+def registry() -> dict[str, PlotFn]:
+    """:data:`PLOTS` plus the paper's figures of :mod:`hjbrl.figures` when it is there
+    (its ``FIGURES`` entries are ``fn(results_dir, out_dir, fmt)``; they draw into
+    ``plots/`` here). Names in :data:`PLOTS` win."""
+    out = dict(PLOTS)
+    figures = _figures_module()
+    for name, fn in getattr(figures, "FIGURES", {}).items():
+        out.setdefault(name, lambda d, fmt, fn=fn: fn(Path(d), Path(d) / "plots", fmt))
+    return out
+
+
+def _figures_module() -> Any:
+    try:
+        from hjbrl import figures
+    except ImportError:
+        return None
+    return figures
+
+
 def read_spec(exp_dir: Path) -> dict[str, Any]:
     path = Path(exp_dir) / results.SPEC_FILE
     if not path.is_file():
@@ -50,7 +69,8 @@ def requested(exp_dir: Path) -> tuple[list[str], list[str]]:
     into (registered, unknown) names; a figure spec may name plots not written yet."""
     spec = read_spec(exp_dir)
     names = list(spec.get("plots") or DEFAULT_PLOTS)
-    return [n for n in names if n in PLOTS], [n for n in names if n not in PLOTS]
+    known = registry()
+    return [n for n in names if n in known], [n for n in names if n not in known]
 
 
 def plot(exp_dir: Path, names: Sequence[str] | None = None, fmt: str = "png") -> list[Path]:
@@ -59,15 +79,20 @@ def plot(exp_dir: Path, names: Sequence[str] | None = None, fmt: str = "png") ->
         raise PlotError(f"--format: unknown {fmt!r}; choose one of {', '.join(FORMATS)}")
     exp_dir = Path(exp_dir)
     names = requested(exp_dir)[0] if names is None else list(names)
-    unknown = [n for n in names if n not in PLOTS]
+    known = registry()
+    unknown = [n for n in names if n not in known]
     if unknown:
-        raise PlotError(f"unknown plot {unknown[0]!r}; registered plots: {', '.join(PLOTS)}")
+        raise PlotError(f"unknown plot {unknown[0]!r}; registered plots: {', '.join(known)}")
     for f in (results.TRIALS_FILE, results.RUNS_FILE, results.SUMMARY_FILE):
         if not (exp_dir / f).is_file():
             raise PlotError(f"{exp_dir}: no {f}; run the spec first")
+    figure_error = getattr(_figures_module(), "FigureError", ())
     out: list[Path] = []
     for name in names:
-        out.extend(PLOTS[name](exp_dir, fmt))
+        try:
+            out.extend(known[name](exp_dir, fmt))
+        except figure_error as exc:  # e.g. the figure needs a condition these lack
+            raise PlotError(f"{exp_dir}: plot {name!r}: {exc}") from None
     return out
 
 
