@@ -98,6 +98,7 @@ class _Run:
     params: dict[str, Any]
     trials: int
     reached: bool
+    source: str = ""  # the params file and its modification time, for the rollout cache
 
 
 def _finished(results_dir: Path, condition: str, cfg: Mapping[str, Any]) -> list[_Run]:
@@ -105,9 +106,10 @@ def _finished(results_dir: Path, condition: str, cfg: Mapping[str, Any]) -> list
     out = []
     for (c, seed), rec in records.items():
         d = results.run_dir(results_dir, c, seed)
-        if (d / results.PARAMS_FILE).is_file():
+        f = d / results.PARAMS_FILE
+        if f.is_file():
             out.append(_Run(c, seed, core_config.from_dict(cfg), results.load_params(d),
-                            rec.trials, rec.reached))
+                            rec.trials, rec.reached, f"{f.resolve()}@{f.stat().st_mtime_ns}"))
     return out
 
 
@@ -135,9 +137,21 @@ def _runs_of(results_dir: Path, spec: Mapping[str, Any], figure: str,
     return runs
 
 
+_ROLLOUTS: dict[tuple, dict[str, np.ndarray]] = {}  # figures of one folder share rollouts
+
+
 def _rollout(run: _Run, x0: Sequence[float], duration: float | None = None
              ) -> dict[str, np.ndarray]:
-    return loop.rollout(run.cfg, run.params, np.asarray(x0, dtype=float), duration)
+    """The greedy, noise-free trial of a saved run from ``x0`` (cached per params file)."""
+    key = (run.source, tuple(float(v) for v in x0), duration)
+    if not run.source or key not in _ROLLOUTS:
+        traj = loop.rollout(run.cfg, run.params, np.asarray(x0, dtype=float), duration)
+        if not run.source:
+            return traj
+        if len(_ROLLOUTS) > 256:
+            _ROLLOUTS.clear()
+        _ROLLOUTS[key] = traj
+    return _ROLLOUTS[key]
 
 
 def _best(runs: Sequence[_Run], x0: Sequence[float]) -> tuple[_Run, dict[str, np.ndarray]]:
@@ -820,9 +834,12 @@ def fig9(results_dir: Path, out_dir: Path, fmt: str = "png") -> list[Path]:
 
 
 def _frames(traj: Mapping[str, np.ndarray], dt: float) -> np.ndarray:
+    """Step indices at GIF_FPS of the first GIF_SECONDS; the last frame held for 1 s."""
     t_end = min(float(traj["t"][-1]), GIF_SECONDS)
     times = np.arange(0.0, t_end + 1e-9, 1.0 / GIF_FPS)
-    return np.minimum(np.round(times / dt).astype(int), len(traj["t"]) - 1)
+    idx = np.minimum(np.round(times / dt).astype(int), len(traj["t"]) - 1)
+    last = len(traj["t"]) - 1 if traj["t"][-1] <= GIF_SECONDS else idx[-1]
+    return np.concatenate([idx, np.full(GIF_FPS, last)])
 
 
 def _write_gif(fig: Any, path: Path, frames: np.ndarray, update: Callable[[int], None]
@@ -877,8 +894,10 @@ def gif_pendulum(results_dir: Path, out_dir: Path, fmt: str = "png") -> list[Pat
         bob.set_data([math.sin(th)], [math.cos(th)])
         u = float(U[min(k, len(U) - 1), 0]) if len(U) else 0.0
         bar.set_width(1.2 * u / u_max)
-        text.set_text(f"t = {t[k]:4.1f} s")
+        text.set_text(f"t = {t[k]:4.1f} s" + (end if k == len(t) - 1 else ""))
 
+    end = "" if len(U) >= round(run.cfg.trial.duration / run.cfg.trial.dt) else \
+        ": over-rotated, trial over"
     path = Path(out_dir) / "gif-pendulum.gif"
     return [_write_gif(fig, path, _frames(traj, run.cfg.trial.dt), update)]
 
@@ -931,8 +950,11 @@ def gif_cartpole(results_dir: Path, out_dir: Path, fmt: str = "png") -> list[Pat
         pole.set_data([x, x + L * math.sin(th)], [0, L * math.cos(th)])
         u = float(U[min(k, len(U) - 1), 0]) if len(U) else 0.0
         bar.set_width(1.5 * u / u_max)
-        text.set_text(f"t = {t[k]:4.1f} s")
+        text.set_text(f"t = {t[k]:4.1f} s" + (end if k == len(t) - 1 else ""))
 
+    ending = _ending(task, X, round(run.cfg.trial.duration / run.cfg.trial.dt))
+    end = "" if ending == "the whole trial" else ": " + ending.replace("then the ", "") + \
+        ", trial over"
     path = Path(out_dir) / "gif-cartpole.gif"
     return [_write_gif(fig, path, _frames(traj, run.cfg.trial.dt), update)]
 
