@@ -316,3 +316,12 @@ def test_write_report_needs_results(tmp_path):
         report.write_report([], tmp_path)
     with pytest.raises(report.ReportError, match="not an hjbrl results folder"):
         report.write_report([tmp_path], tmp_path)
+
+
+def test_find_results_orders_the_paper_figures_first(tmp_path):
+    for name in ("advantage", "fig10", "fig5-grids", "fig5", "fig7a", "fig6-eta", "notes"):
+        (tmp_path / name).mkdir()
+        if name != "notes":
+            (tmp_path / name / results.SPEC_FILE).write_text("{}", encoding="utf-8")
+    assert [p.name for p in report.find_results(tmp_path)] == [
+        "fig5", "fig5-grids", "fig6-eta", "fig7a", "fig10", "advantage"]

@@ -372,7 +372,7 @@ def _criterion(spec: Mapping[str, Any], names: Sequence[str]) -> str:
     if not names:
         return ""
     cfg = spec["conditions"][names[0]]
-    return (f"trials until {cfg['stop']['successes']} successful trials "
+    return (f"trials needed for {cfg['stop']['successes']} successful trials "
             f"(t_up > {cfg['trial']['success_time']:g} s)")
 
 

@@ -28,6 +28,7 @@ from __future__ import annotations
 import itertools
 import math
 import os
+import re
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -680,6 +681,18 @@ def assess(results_dirs: Sequence[Path], *, samples: int = results.BOOTSTRAP_SAM
             e.judgements.append((claim, judge(claim, e.table, sources, samples=samples,
                                               seed=seed)))
     return exps
+
+
+def find_results(root: Path) -> list[Path]:
+    """The results folders (with a ``spec.yaml``) directly inside ``root``, the paper's
+    figures first in figure order (fig5, fig5-grids, fig6, ..., fig10), then the others."""
+    def key(p: Path) -> tuple:
+        parts = re.split(r"(\d+)", p.name)
+        return (not p.name.startswith("fig"),
+                [int(x) if x.isdigit() else x for x in parts])
+
+    return sorted((p for p in Path(root).iterdir() if (p / results.SPEC_FILE).is_file()),
+                  key=key)
 
 
 def plot_path(results_dir: Path, name: str, fmt: str = "png") -> Path:
