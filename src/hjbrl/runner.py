@@ -505,41 +505,43 @@ def execute(spec: Spec, runs: Sequence[Run], out: Path, *, workers: int = 1,
         import_dask()
     exp = check_out(out, spec, force)
     reporter = reporter or QuietReporter()
-    if force and exp.exists():
-        shutil.rmtree(exp)
-    exp.mkdir(parents=True, exist_ok=True)
-    results.remove_stale_temps(exp)
-    results.write_atomic(exp / results.SPEC_FILE, spec.resolved_yaml())
-    started, t0 = _now(), time.perf_counter()
     names = [c.name for c in spec.conditions]
-    done = results.finished_runs(exp, names)
+    done = {} if force else results.finished_runs(exp, names)
     pending = [r for r in runs if (r.condition, r.seed) not in done]
     batches = make_batches(pending, spec.root_seed, workers, batch_size, core)
-    manifest = results.manifest(spec, argv=argv, started=started, workers=workers,
-                                executor=executor)
-    statuses = {(r.condition, r.seed): "pending" for r in pending}
-    results.write_manifest(exp, {**manifest, "runs": _run_statuses(exp, names, statuses)})
     report = Report(exp_dir=exp, skipped=len(runs) - len(pending))
-    reporter.start(spec, batches, report.skipped, min(workers, max(1, len(batches))),
-                   executor, exp)
-    try:
-        for batch, outcomes in _dispatch(batches, workers, executor, address, reporter):
-            for o in outcomes:
-                results.write_run(exp, o.record(), o.trials, o.params)
-                if o.traceback:
-                    results.write_atomic(results.run_dir(exp, o.condition, o.seed)
-                                         / "error.txt", o.traceback)
-                statuses[(o.condition, o.seed)] = o.status
-            report.outcomes.extend(outcomes)
-            reporter.batch_done(batch, outcomes)
-    finally:
-        reporter.finish()
-        max_trials = {c.name: c.config.stop.max_trials for c in spec.conditions}
-        results.write_combined(exp, names, max_trials)
-        report.wall_s = time.perf_counter() - t0
-        results.write_manifest(exp, {**manifest, "ended": _now(),
-                                     "wall_s": round(report.wall_s, 3),
-                                     "runs": _run_statuses(exp, names, statuses)})
+    # Connect to (or start) the workers first: a bad --address writes nothing.
+    with open_executor(executor, workers, len(batches), address, reporter) as pool:
+        if force and exp.exists():
+            shutil.rmtree(exp)
+        exp.mkdir(parents=True, exist_ok=True)
+        results.remove_stale_temps(exp)
+        results.write_atomic(exp / results.SPEC_FILE, spec.resolved_yaml())
+        started, t0 = _now(), time.perf_counter()
+        manifest = results.manifest(spec, argv=argv, started=started, workers=workers,
+                                    executor=executor)
+        statuses = {(r.condition, r.seed): "pending" for r in pending}
+        results.write_manifest(exp, {**manifest, "runs": _run_statuses(exp, names, statuses)})
+        reporter.start(spec, batches, report.skipped, min(workers, max(1, len(batches))),
+                       executor, exp)
+        try:
+            for batch, outcomes in _collect(pool, batches):
+                for o in outcomes:
+                    results.write_run(exp, o.record(), o.trials, o.params)
+                    if o.traceback:
+                        results.write_atomic(results.run_dir(exp, o.condition, o.seed)
+                                             / "error.txt", o.traceback)
+                    statuses[(o.condition, o.seed)] = o.status
+                report.outcomes.extend(outcomes)
+                reporter.batch_done(batch, outcomes)
+        finally:
+            reporter.finish()
+            max_trials = {c.name: c.config.stop.max_trials for c in spec.conditions}
+            results.write_combined(exp, names, max_trials)
+            report.wall_s = time.perf_counter() - t0
+            results.write_manifest(exp, {**manifest, "ended": _now(),
+                                         "wall_s": round(report.wall_s, 3),
+                                         "runs": _run_statuses(exp, names, statuses)})
     report.summary = results.read_csv(exp / results.SUMMARY_FILE)
     return report
 
@@ -570,14 +572,18 @@ def _run_statuses(exp: Path, names: Sequence[str], statuses: dict[tuple[str, int
     return rows
 
 
-def _dispatch(batches: Sequence[Batch], workers: int, executor: str, address: str | None,
-              reporter: Reporter) -> Iterator[tuple[Batch, list[Outcome]]]:
-    """Yield (batch, outcomes) as batches finish."""
-    if not batches:
+@contextlib.contextmanager
+def open_executor(executor: str, workers: int, n_batches: int, address: str | None,
+                  reporter: Reporter) -> Iterator[cf.Executor | None]:
+    """The executor for ``n_batches`` batches (None if there is nothing to run). For the
+    process executor, a queue carries each trial's progress from the workers to a thread
+    that feeds ``reporter.trial``."""
+    if n_batches == 0:
+        yield None
         return
     if executor == "dask":
         with dask_executor(workers, address) as pool:
-            yield from _collect(pool, batches)
+            yield pool
         return
     ctx = multiprocessing.get_context(_start_method())
     queue = ctx.Queue()
@@ -592,8 +598,8 @@ def _dispatch(batches: Sequence[Batch], workers: int, executor: str, address: st
     thread = threading.Thread(target=drain, name="hjbrl-progress", daemon=True)
     thread.start()
     try:
-        with process_executor(min(workers, len(batches)), queue) as pool:
-            yield from _collect(pool, batches)
+        with process_executor(min(workers, n_batches), queue) as pool:
+            yield pool
     finally:
         queue.put(None)
         thread.join(timeout=5)
@@ -601,8 +607,11 @@ def _dispatch(batches: Sequence[Batch], workers: int, executor: str, address: st
         queue.join_thread()
 
 
-def _collect(pool: cf.Executor, batches: Sequence[Batch]
+def _collect(pool: cf.Executor | None, batches: Sequence[Batch]
              ) -> Iterator[tuple[Batch, list[Outcome]]]:
+    """Yield (batch, outcomes) as batches finish."""
+    if pool is None:
+        return
     futures = {pool.submit(run_job, b): b for b in batches}
     try:
         for fut in cf.as_completed(futures):
