@@ -130,3 +130,36 @@ def test_bad_combinations_raise():
         loop.setup(cfg_of({"task": {"reward": "nope"}}))
     with pytest.raises(ValueError, match="x0"):
         loop.setup(cfg_of({"trial": {"x0": [0.0]}}))
+
+
+def test_frozen_and_boundary_terminal_rules_account_the_same_penalty():
+    """Both readings of 'terminated with a reward r(t) = -1 for one second' give the trial
+    the same return (-1 x 1 s after the failure) and the same duration; the discounted
+    return differs only by the Riemann sum of the frozen period (O(dt))."""
+    base = {"policy": {"method": "value-gradient", "c": 0.0},
+            "trial": {"x0": [0.0, 30.0], "duration": 5.0}, "stop": {"max_trials": 1}}
+    out = {}
+    for mode in ("frozen", "boundary"):
+        cfg = cfg_of({**base, "trial": {**base["trial"], "terminal": mode}})
+        out[mode] = loop.run_batch(cfg, [np.random.SeedSequence(0)])[0].trials
+    f, b = out["frozen"], out["boundary"]
+    assert f["terminated"][0] and b["terminated"][0]
+    assert f["steps"][0] == b["steps"][0] and f["duration"][0] == b["duration"][0]
+    np.testing.assert_allclose(f["return"], b["return"], rtol=1e-9)
+    np.testing.assert_allclose(f["discounted_return"], b["discounted_return"], rtol=2e-2)
+
+
+def test_frozen_terminal_period_pulls_the_failure_value_down():
+    """With the frozen rule the failure state's value is learned towards -tau (r = -1 with
+    the state still); the boundary rule's target is -tau (1 - e^{-T/tau})."""
+    base = {"policy": {"method": "value-gradient", "c": 0.0},
+            "trial": {"x0": [0.0, 30.0], "duration": 5.0}, "stop": {"max_trials": 1}}
+    vals = {}
+    for mode in ("frozen", "boundary"):
+        cfg = cfg_of({**base, "trial": {**base["trial"], "terminal": mode}})
+        su = loop.setup(cfg)
+        r = loop.run_batch(cfg, [np.random.SeedSequence(0)])[0]
+        ro = loop.rollout(cfg, r.params, np.array([0.0, 30.0]), duration=5.0)
+        vals[mode] = ngnet.value(r.params["value"][None], ngnet.features(su.value_grid,
+                                                                         ro["x"][-1:]))[0]
+    assert vals["frozen"] < vals["boundary"] < 0

@@ -17,6 +17,7 @@ from typing import Any
 METHODS = ("actor-critic", "value-gradient", "discrete-ac", "advantage")
 GAINS = ("exact", "learned")
 VALUE_RULES = ("eligibility", "residual-gradient", "td0", "symmetric")
+TERMINALS = ("frozen", "boundary")
 
 
 class ConfigError(ValueError):
@@ -132,12 +133,20 @@ class NetworksConfig:
 
 @dataclass(frozen=True)
 class TrialConfig:
-    """Trial protocol (Sec. 5). ``x0`` fixes the initial state (e.g. (pi, 0), Fig. 7B)."""
+    """Trial protocol (Sec. 5). ``x0`` fixes the initial state (e.g. (pi, 0), Fig. 7B).
+
+    ``terminal``: how a failure's "reward r(t) = -1 for one second" (Sec. 5.1) is applied.
+    ``frozen``: learning goes on for the terminal duration with the state frozen at the
+    failure and r = the terminal reward, then the trial ends. ``boundary``: the trial ends
+    at once and the exact discounted value of the terminal period is the boundary value of
+    Eq. 13 (see docs/DEVIATIONS.md).
+    """
 
     duration: float = 20.0
     dt: float = 0.02
     x0: tuple[float, ...] | None = None
     success_time: float = 10.0
+    terminal: str = "frozen"
 
 
 @dataclass(frozen=True)
@@ -197,6 +206,7 @@ def validate(cfg: RunConfig) -> None:
     _choice("value.rule", v.rule, VALUE_RULES)
     _choice("policy.method", p.method, METHODS)
     _choice("policy.gain", p.gain, GAINS)
+    _choice("trial.terminal", t.terminal, TERMINALS)
     for key, val in (("value.tau", v.tau), ("value.kappa", v.kappa), ("value.eta", v.eta),
                      ("value.euler_dt", v.euler_dt), ("policy.tau_n", p.tau_n),
                      ("trial.dt", t.dt), ("trial.duration", t.duration),

@@ -64,7 +64,12 @@ class Setup:
     boxes: tuple | None
     steps_per_trial: int
     euler_m: int  # Delta-t of Eq. 13 in control steps
-    V_term: float
+    V_term: float  # discounted value of the terminal period (boundary rule, accounting)
+    n_term: int  # steps of the frozen terminal period (frozen rule)
+
+    @property
+    def boundary(self) -> bool:
+        return self.cfg.trial.terminal == "boundary"
 
     @property
     def reward(self) -> str:
@@ -123,8 +128,9 @@ def setup(cfg: RunConfig) -> Setup:
     steps = int(round(cfg.trial.duration / dt))
     euler_m = int(round((cfg.value.euler_dt or dt) / dt))
     V_term = values.terminal_value(cfg.value.tau, task.terminal_reward, task.terminal_duration)
+    n_term = int(round(task.terminal_duration / dt))
     return Setup(cfg, task, vgrid, agrid, mgrid, ugrid, actions, actions_basis, boxes, steps,
-                 euler_m, V_term)
+                 euler_m, V_term, n_term)
 
 
 # ---------------------------------------------------------------------------------------
@@ -172,6 +178,8 @@ class _Batch:
         self.params = params
         self.x = x
         self.k = np.zeros(B, dtype=np.int64)  # step within the trial
+        self.term = np.zeros(B, dtype=np.int64)  # steps left in the frozen terminal period
+        self.fail_k = np.zeros(B, dtype=np.int64)  # physics steps before the failure
         self.n = np.zeros((B, task.m))  # filtered noise
         self.noise = np.zeros((B, su.steps_per_trial, task.m))
         self.t_up = np.zeros(B)
@@ -184,7 +192,8 @@ class _Batch:
         self.hist = np.zeros((B, su.euler_m, task.n)) if su.euler_m > 1 else None
         self.fv = None if method == "discrete-ac" else _feats(su, x)
 
-    _ARRAYS = ("x", "k", "n", "noise", "t_up", "ret", "disc", "e", "ea", "hist")
+    _ARRAYS = ("x", "k", "term", "fail_k", "n", "noise", "t_up", "ret", "disc", "e", "ea",
+               "hist")
 
     def keep(self, keep: np.ndarray) -> None:
         for name in self._ARRAYS:
@@ -212,6 +221,8 @@ def _reset(su: Setup, bt: _Batch, ids: np.ndarray, x0: np.ndarray, n0: np.ndarra
     bt.n[ids] = n0
     bt.noise[ids] = buf
     bt.k[ids] = 0
+    bt.term[ids] = 0
+    bt.fail_k[ids] = 0
     bt.t_up[ids] = 0.0
     bt.ret[ids] = 0.0
     bt.disc[ids] = 0.0
@@ -253,6 +264,9 @@ def _step(su: Setup, bt: _Batch, learn: bool = True, explore: bool = True
     B = x.shape[0]
     rows = np.arange(B)
     u_max = task.u_max
+    frozen = bt.term > 0  # in the terminal period after a failure: no physics, r = r_term
+    live = ~frozen
+    k_noise = np.minimum(bt.k, su.steps_per_trial - 1)
 
     if p.method == "discrete-ac":
         return _step_discrete(su, bt, learn, explore)
@@ -265,7 +279,7 @@ def _step(su: Setup, bt: _Batch, learn: bool = True, explore: bool = True
         V, dVdx = ngnet.value(P["value"], fv), None
 
     # 2. exploration and the policy
-    bt.n = policies.noise_step(bt.n, bt.noise[rows, bt.k], dt, p.tau_n)
+    bt.n = policies.noise_step(bt.n, bt.noise[rows, k_noise], dt, p.tau_n)
     sigma = (policies.noise_scale(V, p.sigma0, p.V0, p.V1) if explore else np.zeros(B))
     fa = None
     if p.method == "actor-critic":
@@ -283,9 +297,11 @@ def _step(su: Setup, bt: _Batch, learn: bool = True, explore: bool = True
         u = np.clip(u_star + sigma[:, None] * u_max * bt.n, -u_max, u_max)
 
     # 3. physics and reward
-    x1 = rk4_step(task.f, x, u, dt)
-    r = task.reward(x, su.reward) - policies.action_cost(u, p.c, u_max)
-    failed = task.failed(x1)
+    x1 = np.where(frozen[:, None], x, rk4_step(task.f, x, u, dt))
+    r = np.where(frozen, task.terminal_reward,
+                 task.reward(x, su.reward) - policies.action_cost(u, p.c, u_max))
+    failed = task.failed(x1) & live
+    boundary = failed if su.boundary else np.zeros(B, dtype=bool)
     fv1 = _feats(su, x1)
     V1 = ngnet.value(P["value"], fv1)
 
@@ -301,11 +317,11 @@ def _step(su: Setup, bt: _Batch, learn: bool = True, explore: bool = True
         valid = bt.k + 1 >= m
         bt.hist[rows, slot] = x1
     Dt = m * dt
-    V_now = np.where(failed, su.V_term, V1)
+    V_now = np.where(boundary, su.V_term, V1)
     delta = values.td_error_euler(r, V_now, V_prev, Dt, tau)
     if v.rule == "symmetric":
-        x_dot = task.f(x, u)
-        delta = np.where(failed, delta, values.td_error(r, V, (dVdx * x_dot).sum(1), tau))
+        x_dot = np.where(frozen[:, None], 0.0, task.f(x, u))
+        delta = np.where(boundary, delta, values.td_error(r, V, (dVdx * x_dot).sum(1), tau))
 
     if learn:
         w = P["value"]
@@ -317,19 +333,20 @@ def _step(su: Setup, bt: _Batch, learn: bool = True, explore: bool = True
             ngnet.scatter_add(w, f_prev, dt * values.w_dot_td0(delta * valid, f_prev.b, v.eta))
         elif v.rule == "residual-gradient":  # Eq. 14
             now, prev = values.w_dot_residual(delta * valid, fv1.b, f_prev.b, v.eta, Dt, tau)
-            ngnet.scatter_add(w, fv1, dt * now * ~failed[:, None])
+            ngnet.scatter_add(w, fv1, dt * now * ~boundary[:, None])
             ngnet.scatter_add(w, f_prev, dt * prev)
         else:  # symmetric, Eq. 12 (Eq. 15 at a failure, where x_dot is undefined)
             rate = values.w_dot_symmetric(delta, fv.b, fv.db, x_dot, v.eta, tau)
-            rate = np.where(failed[:, None], values.w_dot_td0(delta, fv.b, v.eta), rate)
+            rate = np.where(boundary[:, None], values.w_dot_td0(delta, fv.b, v.eta), rate)
             ngnet.scatter_add(w, fv, dt * rate)
 
+        # the policy and the model learn only from real transitions, not the frozen period
         if p.method == "actor-critic":  # Eq. 20
-            ngnet.scatter_add(P["actor"], fa, dt * policies.srv_rate(delta, bt.n, fa.b,
+            ngnet.scatter_add(P["actor"], fa, dt * policies.srv_rate(delta * live, bt.n, fa.b,
                                                                      p.eta_actor))
         elif p.method == "value-gradient" and p.gain == "learned":  # Eq. 36
             fm = ngnet.features(su.model_grid, np.concatenate([x, u], 1), deriv=False)
-            err = (x1 - x) / dt - _local_out(P["model"], fm)
+            err = ((x1 - x) / dt - _local_out(P["model"], fm)) * live[:, None]
             ngnet.scatter_add(P["model"], fm,
                               (dt * p.eta_model) * fm.b[:, :, None] * err[:, None, :])
         elif p.method == "advantage":  # Eq. 27 and the constraint max_u A = 0
@@ -337,8 +354,8 @@ def _step(su: Setup, bt: _Batch, learn: bool = True, explore: bool = True
             bu = ngnet.dense(su.u_grid, ngnet.features(su.u_grid, u, deriv=False))
             A_u = (h * bu).sum(1)
             A_max = A_act[rows, best]
-            coef = (dt * a.eta * (A_max + delta - A_u))[:, None] * bu \
-                - (dt * a.eta_norm * A_max)[:, None] * bu_act[best]
+            coef = ((dt * a.eta * (A_max + delta - A_u))[:, None] * bu
+                    - (dt * a.eta_norm * A_max)[:, None] * bu_act[best]) * live[:, None]
             ngnet.scatter_add(P["advantage"], fv, fv.b[:, :, None] * coef[:, None, :])
 
     bt.x = x1
@@ -361,25 +378,26 @@ def _step_discrete(su: Setup, bt: _Batch, learn: bool, explore: bool):
     B = x.shape[0]
     rows = np.arange(B)
     s = ngnet.box_index(*su.boxes, x)
+    frozen = bt.term > 0
+    live = ~frozen
     pref = P["actor"][rows, s]
-    N = bt.noise[rows, bt.k, 0]
+    N = bt.noise[rows, np.minimum(bt.k, su.steps_per_trial - 1), 0]
     y = np.where(pref + (d.noise * N if explore else 0.0) >= 0, 1.0, -1.0)
     u = task.u_max * y[:, None]
-    x1 = rk4_step(task.f, x, u, dt)
-    r = task.reward(x, su.reward)
-    failed = task.failed(x1)
+    x1 = np.where(frozen[:, None], x, rk4_step(task.f, x, u, dt))
+    r = np.where(frozen, task.terminal_reward, task.reward(x, su.reward))
+    failed = task.failed(x1) & live
     s1 = ngnet.box_index(*su.boxes, x1)
-    n_term = int(round(task.terminal_duration / dt))
-    p_term = task.terminal_reward * (1 - d.gamma**n_term) / (1 - d.gamma)
-    p1 = np.where(failed, p_term, P["value"][rows, s1])
+    p_term = task.terminal_reward * (1 - d.gamma**su.n_term) / (1 - d.gamma)
+    p1 = np.where(failed & su.boundary, p_term, P["value"][rows, s1])
     rhat = r + d.gamma * p1 - P["value"][rows, s]
     if learn:
         bt.e *= d.lam
         bt.e[rows, s] += 1 - d.lam
         bt.ea *= d.lam
-        bt.ea[rows, s] += (1 - d.lam) * y
+        bt.ea[rows, s] += (1 - d.lam) * y * live
         P["value"] += (d.eta * rhat)[:, None] * bt.e
-        P["actor"] += (d.eta_actor * rhat)[:, None] * bt.ea
+        P["actor"] += (d.eta_actor * rhat * live)[:, None] * bt.ea
     bt.x = x1
     return u, r, failed, task.up(x1), rhat
 
@@ -425,21 +443,32 @@ def run_batch(cfg: RunConfig, seeds: Sequence[np.random.SeedSequence], *,
 
     while active.size:
         t_start = bt.k * dt
+        frozen = bt.term > 0
         with np.errstate(over="ignore", invalid="ignore"):  # divergence is detected below
             _, r, failed, up, delta = _step(su, bt)
         bt.k += 1
-        bt.t_up += dt * up
+        bt.t_up += dt * up * ~frozen
         bt.ret += dt * r
         bt.disc += dt * np.exp(-t_start / tau) * r
-        steps_total[active] += 1
+        steps_total[active] += ~frozen
         bad = ~np.isfinite(delta)
-        ended = failed | (bt.k >= su.steps_per_trial) | bad
+        bt.fail_k = np.where(failed, bt.k, bt.fail_k)
+        if su.boundary or su.n_term == 0:
+            # the trial ends at the failure; its terminal period enters as a boundary value
+            ended = failed | (bt.k >= su.steps_per_trial) | bad
+            bt.ret += failed * task.terminal_reward * task.terminal_duration
+            bt.disc += failed * np.exp(-bt.k * dt / tau) * su.V_term
+        else:
+            # the frozen terminal period: n_term more learning steps, then the trial ends
+            bt.term = np.where(failed, su.n_term, np.maximum(bt.term - frozen, 0))
+            ended = (frozen & (bt.term == 0)) | (~frozen & ~failed
+                                                 & (bt.k >= su.steps_per_trial)) | bad
         if not ended.any():
             continue
         rows = np.nonzero(ended)[0]
-        T_end = bt.k[rows] * dt
-        bt.ret[rows] += np.where(failed[rows], task.terminal_reward * task.terminal_duration, 0)
-        bt.disc[rows] += np.where(failed[rows], np.exp(-T_end / tau) * su.V_term, 0)
+        terminated = bt.fail_k[rows] > 0
+        phys = np.where(terminated, bt.fail_k[rows], bt.k[rows])
+        T_end = phys * dt
         bad_w = _diverged({k: v[rows] for k, v in bt.params.items()}) | bad[rows]
         finished = np.zeros(active.size, dtype=bool)
         cont_rows, cont_starts = [], []
@@ -448,7 +477,7 @@ def run_batch(cfg: RunConfig, seeds: Sequence[np.random.SeedSequence], *,
             success = bool(bt.t_up[row] > cfg.trial.success_time)
             successes[rid] += success
             records[rid].append((len(records[rid]) + 1, bt.t_up[row], bt.ret[row],
-                                 bt.disc[row], T_end[j], int(bt.k[row]), bool(failed[row]),
+                                 bt.disc[row], T_end[j], int(phys[j]), bool(terminated[j]),
                                  success))
             if success and successes[rid] == cfg.stop.successes and crit[rid] is None:
                 crit[rid] = len(records[rid])
