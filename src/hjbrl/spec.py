@@ -165,6 +165,7 @@ class TrialModel(_Strict):
     dt: float = _default(core_config.TrialConfig, "dt")
     x0: list[float] | None = _default(core_config.TrialConfig, "x0")
     success_time: float = _default(core_config.TrialConfig, "success_time")
+    terminal: str = _default(core_config.TrialConfig, "terminal")
 
 
 class StopModel(_Strict):
