@@ -329,6 +329,10 @@ class PlainReporter(QuietReporter):
               executor: str, exp_dir: Path) -> None:
         self.total = sum(len(b.seeds) for b in batches)
         self.t0 = time.perf_counter()
+        if not batches:
+            self.write(f"{spec.name}: nothing to run, all {skipped} runs already finished "
+                       f"-> {exp_dir}")
+            return
         resumed = f", {skipped} already finished" if skipped else ""
         self.write(f"{spec.name}: {self.total} runs in {len(batches)} batches on {workers} "
                    f"{executor} workers{resumed} -> {exp_dir}")
@@ -376,6 +380,10 @@ class RichReporter(QuietReporter):
               executor: str, exp_dir: Path) -> None:
         self.batches = {b.index: b for b in batches}
         total = sum(len(b.seeds) for b in batches)
+        if not batches:
+            self.console.print(f"[bold]{spec.name}[/]: nothing to run, all {skipped} runs "
+                               f"already finished -> {exp_dir}")
+            return
         resumed = f", {skipped} already finished" if skipped else ""
         self.console.print(f"[bold]{spec.name}[/]: {total} runs in {len(batches)} batches on "
                            f"{workers} {executor} workers{resumed} -> {exp_dir}")
@@ -413,7 +421,8 @@ class RichReporter(QuietReporter):
                                  info=f"{sum(self.trials.values())} trials")
 
     def finish(self) -> None:
-        self.progress.stop()
+        if self.overall is not None:
+            self.progress.stop()
 
 
 def reporter_for(quiet: bool, console: Any = None) -> Reporter:

@@ -37,7 +37,7 @@ from pathlib import Path
 from typing import Any, Union
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, create_model
 
 from hjbrl.core import config as core_config
 from hjbrl.core.config import ConfigError, RunConfig
@@ -75,117 +75,77 @@ class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", strict=True)
 
 
-def _default(cls: type, name: str) -> Any:
-    """The dataclass field's default, so the models' defaults cannot drift from the core's
-    (only keys a spec sets are used as overrides; see ``model_dump(exclude_unset=True)``)."""
-    f = {f.name: f for f in dataclasses.fields(cls)}[name]
-    if f.default_factory is not dataclasses.MISSING:
-        return Field(default_factory=lambda: _plain(f.default_factory()))
-    return _plain(f.default)
+def _mirror_type(tp: Any) -> Any:
+    """The YAML-side type of a dataclass field's type: tuples are lists, nested
+    dataclasses are their mirror models, everything else as is."""
+    origin = typing.get_origin(tp)
+    if isinstance(tp, type) and tp in _MIRROR_OF:
+        return _MIRROR_OF[tp]
+    if origin in (Union, types.UnionType):
+        return Union[tuple(_mirror_type(a) for a in typing.get_args(tp))]  # noqa: UP007
+    if origin is tuple:
+        args = typing.get_args(tp)
+        if len(args) == 2 and args[1] is Ellipsis:
+            return list[_mirror_type(args[0])]
+        return list[Any]
+    if origin is dict:
+        key, value = typing.get_args(tp)
+        return dict[key, value]
+    if tp in (str, int, float, bool, Any, type(None)):
+        return tp
+    raise TypeError(f"hjbrl.spec cannot mirror a config field of type {tp!r}")
 
 
 def _plain(v: Any) -> Any:
     return [_plain(x) for x in v] if isinstance(v, tuple) else v
 
 
-class GridModel(_Strict):
-    """:class:`hjbrl.core.config.GridSpec`."""
-
-    n: list[int] | None = None  # None: the task's default grid (required by GridSpec)
-    low: list[float] | None = _default(core_config.GridSpec, "low")
-    high: list[float] | None = _default(core_config.GridSpec, "high")
-    width: float = _default(core_config.GridSpec, "width")
-
-
-class TaskModel(_Strict):
-    """:class:`hjbrl.core.config.TaskConfig`."""
-
-    name: str = _default(core_config.TaskConfig, "name")
-    reward: str | None = _default(core_config.TaskConfig, "reward")
-    params: dict[str, Any] = _default(core_config.TaskConfig, "params")
-
-
-class ValueModel(_Strict):
-    """:class:`hjbrl.core.config.ValueConfig`."""
-
-    rule: str = _default(core_config.ValueConfig, "rule")
-    tau: float = _default(core_config.ValueConfig, "tau")
-    kappa: float = _default(core_config.ValueConfig, "kappa")
-    eta: float = _default(core_config.ValueConfig, "eta")
-    euler_dt: float | None = _default(core_config.ValueConfig, "euler_dt")
+def _mirror(dc: type, name: str, doc: str, optional: Sequence[str] = ()) -> type[BaseModel]:
+    """A strict pydantic model with the fields, types and defaults of dataclass ``dc``.
+    Fields in ``optional`` default to None (a partial value filled in later)."""
+    hints = typing.get_type_hints(dc)
+    fields: dict[str, Any] = {}
+    for f in dataclasses.fields(dc):
+        tp = _mirror_type(hints[f.name])
+        if f.name in optional:
+            fields[f.name] = (tp | None, None)
+        elif f.default_factory is not dataclasses.MISSING:
+            factory = f.default_factory
+            if isinstance(factory, type) and factory in _MIRROR_OF:
+                fields[f.name] = (tp, Field(default_factory=_MIRROR_OF[factory]))
+            else:
+                fields[f.name] = (tp, Field(default_factory=lambda fac=factory:
+                                            _plain(fac())))
+        elif f.default is not dataclasses.MISSING:
+            fields[f.name] = (tp, _plain(f.default))
+        else:
+            fields[f.name] = (tp, ...)
+    model = create_model(name, __base__=_Strict, __doc__=doc, **fields)
+    _MIRROR_OF[dc] = model
+    return model
 
 
-class PolicyModel(_Strict):
-    """:class:`hjbrl.core.config.PolicyConfig`."""
-
-    method: str = _default(core_config.PolicyConfig, "method")
-    gain: str = _default(core_config.PolicyConfig, "gain")
-    c: float = _default(core_config.PolicyConfig, "c")
-    tau_n: float = _default(core_config.PolicyConfig, "tau_n")
-    sigma0: float = _default(core_config.PolicyConfig, "sigma0")
-    V0: float = _default(core_config.PolicyConfig, "V0")
-    V1: float = _default(core_config.PolicyConfig, "V1")
-    eta_actor: float = _default(core_config.PolicyConfig, "eta_actor")
-    eta_model: float = _default(core_config.PolicyConfig, "eta_model")
-
-
-class DiscreteModel(_Strict):
-    """:class:`hjbrl.core.config.DiscreteACConfig`."""
-
-    boxes: list[int] = _default(core_config.DiscreteACConfig, "boxes")
-    gamma: float = _default(core_config.DiscreteACConfig, "gamma")
-    lam: float = _default(core_config.DiscreteACConfig, "lam")
-    eta: float = _default(core_config.DiscreteACConfig, "eta")
-    eta_actor: float = _default(core_config.DiscreteACConfig, "eta_actor")
-    noise: float = _default(core_config.DiscreteACConfig, "noise")
-
-
-class AdvantageModel(_Strict):
-    """:class:`hjbrl.core.config.AdvantageConfig`."""
-
-    eta: float = _default(core_config.AdvantageConfig, "eta")
-    eta_norm: float = _default(core_config.AdvantageConfig, "eta_norm")
-    n_actions: int = _default(core_config.AdvantageConfig, "n_actions")
-    u_centres: int = _default(core_config.AdvantageConfig, "u_centres")
-
-
-class NetworksModel(_Strict):
-    """:class:`hjbrl.core.config.NetworksConfig`."""
-
-    value: GridModel | None = _default(core_config.NetworksConfig, "value")
-    actor: GridModel | None = _default(core_config.NetworksConfig, "actor")
-    model: GridModel | None = _default(core_config.NetworksConfig, "model")
-    tol: float = _default(core_config.NetworksConfig, "tol")
-
-
-class TrialModel(_Strict):
-    """:class:`hjbrl.core.config.TrialConfig`."""
-
-    duration: float = _default(core_config.TrialConfig, "duration")
-    dt: float = _default(core_config.TrialConfig, "dt")
-    x0: list[float] | None = _default(core_config.TrialConfig, "x0")
-    success_time: float = _default(core_config.TrialConfig, "success_time")
-    terminal: str = _default(core_config.TrialConfig, "terminal")
-
-
-class StopModel(_Strict):
-    """:class:`hjbrl.core.config.StopConfig`."""
-
-    successes: int = _default(core_config.StopConfig, "successes")
-    max_trials: int = _default(core_config.StopConfig, "max_trials")
-
-
-class RunModel(_Strict):
-    """A partial :class:`hjbrl.core.config.RunConfig`: only the keys given are overrides."""
-
-    task: TaskModel = Field(default_factory=TaskModel)
-    value: ValueModel = Field(default_factory=ValueModel)
-    policy: PolicyModel = Field(default_factory=PolicyModel)
-    discrete: DiscreteModel = Field(default_factory=DiscreteModel)
-    advantage: AdvantageModel = Field(default_factory=AdvantageModel)
-    networks: NetworksModel = Field(default_factory=NetworksModel)
-    trial: TrialModel = Field(default_factory=TrialModel)
-    stop: StopModel = Field(default_factory=StopModel)
+# The run settings mirror hjbrl.core.config field by field, generated from the dataclasses
+# (the single source of truth), so a setting added to the core is a valid spec key at once;
+# tests/test_spec.py pins names and defaults. A grid's ``n`` may be left out: the task's
+# default grid then gives it (see _fill_grids).
+_MIRROR_OF: dict[type, type[BaseModel]] = {}
+GridModel = _mirror(core_config.GridSpec, "GridModel", "hjbrl.core.config.GridSpec",
+                    optional=("n",))
+TaskModel = _mirror(core_config.TaskConfig, "TaskModel", "hjbrl.core.config.TaskConfig")
+ValueModel = _mirror(core_config.ValueConfig, "ValueModel", "hjbrl.core.config.ValueConfig")
+PolicyModel = _mirror(core_config.PolicyConfig, "PolicyModel",
+                      "hjbrl.core.config.PolicyConfig")
+DiscreteModel = _mirror(core_config.DiscreteACConfig, "DiscreteModel",
+                        "hjbrl.core.config.DiscreteACConfig")
+AdvantageModel = _mirror(core_config.AdvantageConfig, "AdvantageModel",
+                         "hjbrl.core.config.AdvantageConfig")
+NetworksModel = _mirror(core_config.NetworksConfig, "NetworksModel",
+                        "hjbrl.core.config.NetworksConfig")
+TrialModel = _mirror(core_config.TrialConfig, "TrialModel", "hjbrl.core.config.TrialConfig")
+StopModel = _mirror(core_config.StopConfig, "StopModel", "hjbrl.core.config.StopConfig")
+RunModel = _mirror(core_config.RunConfig, "RunModel", "A partial hjbrl.core.config."
+                   "RunConfig: only the keys a spec gives are overrides.")
 
 
 Sweep = dict[str, list[Any]]
@@ -213,18 +173,7 @@ class SpecModel(_Strict):
 
 
 # Which pydantic model mirrors which dataclass (the drift test walks this).
-MIRRORS: dict[type[BaseModel], type] = {
-    GridModel: core_config.GridSpec,
-    TaskModel: core_config.TaskConfig,
-    ValueModel: core_config.ValueConfig,
-    PolicyModel: core_config.PolicyConfig,
-    DiscreteModel: core_config.DiscreteACConfig,
-    AdvantageModel: core_config.AdvantageConfig,
-    NetworksModel: core_config.NetworksConfig,
-    TrialModel: core_config.TrialConfig,
-    StopModel: core_config.StopConfig,
-    RunModel: core_config.RunConfig,
-}
+MIRRORS: dict[type[BaseModel], type] = {m: dc for dc, m in _MIRROR_OF.items()}
 
 
 # ---------------------------------------------------------------------------------------
