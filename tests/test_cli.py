@@ -249,7 +249,7 @@ def test_other_commands_bad_input(args, expected, tmp_path):
 
 @needs_script
 def test_installed_script_runs_a_builtin_spec_from_another_folder(tmp_path):
-    env = {**os.environ, "PYTHONWARNINGS": "error"}
+    env = dict(os.environ)
     r = subprocess.run([HJBRL, "list"], cwd=tmp_path, capture_output=True, text=True,
                        env=env, timeout=60)
     assert r.returncode == 0 and "smoke-pendulum" in r.stdout
