@@ -113,7 +113,7 @@ def _select(specs: list[spec.Spec], only: list[str]) -> list[tuple[spec.Spec, tu
             names = sorted({c.name for s in specs for c in s.conditions})
             raise SpecError(", ".join(s.source for s in specs), "--only",
                             f"no condition {pattern!r} in any of these specs"
-                            f"{spec._suggest(pattern, names)}; conditions: "
+                            f"{spec.suggest(pattern, names)}; conditions: "
                             f"{', '.join(names)}")
     chosen = [(s, tuple(p for p in only if matches(s, p))) for s in specs]
     return [(s, sel) for s, sel in chosen if sel]
@@ -136,7 +136,7 @@ def _runs_table(s: spec.Spec, runs: list[runner.Run], exp_dir: Path | None = Non
             method += f" ({cfg.policy.gain} gain)"
         n_done = sum((name, k) in done for k in seeds)
         status = "pending" if n_done == 0 else f"{n_done}/{len(seeds)} finished"
-        table.add_row(name, runner._seed_range(seeds), cfg.task.name, method,
+        table.add_row(name, runner.seed_range(seeds), cfg.task.name, method,
                       _settings(c.overrides), status)
     return table
 

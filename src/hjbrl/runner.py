@@ -341,13 +341,13 @@ class PlainReporter(QuietReporter):
         self.done += len(outcomes)
         trials = sum(0 if o.trials is None else len(o.trials["trial"]) for o in outcomes)
         bad = [f"seed {o.seed} {o.status}" for o in outcomes if o.status != "done"]
-        seeds = _seed_range(batch.seeds)
+        seeds = seed_range(batch.seeds)
         note = f" ({', '.join(bad)})" if bad else ""
         self.write(f"  {self.done}/{self.total} runs  {batch.condition} seeds {seeds}: "
                    f"{trials} trials{note}  [{time.perf_counter() - self.t0:.1f} s]")
 
 
-def _seed_range(seeds: Sequence[int]) -> str:
+def seed_range(seeds: Sequence[int]) -> str:
     if len(seeds) > 1 and list(seeds) == list(range(seeds[0], seeds[-1] + 1)):
         return f"{seeds[0]}-{seeds[-1]}"
     return ",".join(map(str, seeds))

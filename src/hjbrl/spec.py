@@ -13,7 +13,8 @@ naming the file, the dotted key and (when the YAML says) the line and column:
 4. Conditions are expanded (:func:`expand`): ``sweep`` grids become conditions with
    deterministic, filesystem-safe names, and every condition's final configuration is
    ``paper_defaults(task) <- defaults <- condition <- condition sweep <- top sweep``,
-   checked by :func:`hjbrl.core.config.from_dict` and :func:`hjbrl.core.tasks.make`.
+   checked by :func:`hjbrl.core.config.from_dict`, :func:`hjbrl.core.tasks.make` and
+   :func:`hjbrl.core.loop.setup` (so a bad combination is bad input, not a failed run).
 
 No I/O beyond reading the spec file; nothing here runs a learner.
 """
@@ -44,7 +45,7 @@ from hjbrl.core.config import ConfigError, RunConfig
 
 SPEC_VERSION = 1
 SECTIONS = ("task", "value", "policy", "discrete", "advantage", "networks", "trial", "stop")
-# Raw names (experiments and conditions). Expanded names add "=", "." and "_" parts.
+# Names of experiments and conditions (they become folder names), expanded ones too.
 _NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.=+-]*$")
 _UNSAFE = re.compile(r"[^A-Za-z0-9_.=+-]")
 
@@ -254,7 +255,7 @@ class Spec:
                 names = [c.name for c in self.conditions]
                 bases = list(dict.fromkeys(c.base for c in self.conditions if c.base))
                 raise SpecError(self.source, "--only",
-                                f"no condition {pattern!r}{_suggest(pattern, bases + names)}; "
+                                f"no condition {pattern!r}{suggest(pattern, bases + names)}; "
                                 f"conditions: {', '.join(names)}")
             chosen.extend(c for c in hits if c not in chosen)
         return tuple(c for c in self.conditions if c in chosen)
@@ -317,7 +318,7 @@ def find_spec(ref: str) -> Path:
     name = ref[:-5] if ref.endswith(".yaml") else ref
     if name in builtins:
         return builtins[name]
-    hint = _suggest(name, list(builtins))
+    hint = suggest(name, list(builtins))
     listing = ", ".join(builtins) or "none installed"
     raise SpecError(ref, None, f"no such file or built-in spec{hint} (built-ins: {listing})")
 
@@ -475,7 +476,7 @@ def _set_path(raw: dict[str, Any], item: str, source: str | None) -> tuple:
         key, _ = parse_set(item, source)
         cond = key.split(".")[1]
         raise SpecError(source, f"--set {key}", f"no condition {cond!r}"
-                        f"{_suggest(cond, list(conditions or {}))}; conditions: "
+                        f"{suggest(cond, list(conditions or {}))}; conditions: "
                         f"{', '.join(conditions or {}) or 'none'}")
     key, _ = parse_set(item, source)
     return _split_key(key)
@@ -529,7 +530,7 @@ def _pydantic_error(exc: ValidationError, where: _Locator) -> SpecError:
     kind = err["type"]
     if kind == "extra_forbidden":
         valid = _fields_at(loc[:-1])
-        return where.error(loc, f"unknown key{_suggest(str(loc[-1]), valid)}; valid keys: "
+        return where.error(loc, f"unknown key{suggest(str(loc[-1]), valid)}; valid keys: "
                            f"{', '.join(valid)}")
     if kind == "missing":
         return where.error(loc, "required")
@@ -573,7 +574,7 @@ def _unwrap(t: Any) -> Any:
     return t
 
 
-def _suggest(word: str, choices: Iterable[str]) -> str:
+def suggest(word: str, choices: Iterable[str]) -> str:
     close = difflib.get_close_matches(word, list(choices), n=1, cutoff=0.6)
     return f" (did you mean {close[0]!r}?)" if close else ""
 
@@ -599,7 +600,7 @@ def _check_sweep(sweep: Mapping[str, list[Any]], at: tuple, where: _Locator) -> 
             if part not in valid:
                 what = "key" if i == 0 else f"key of {'.'.join(parts[:i])}"
                 raise where.error((*at, key), f"unknown {what} {part!r}"
-                                  f"{_suggest(part, valid)}; valid: {', '.join(valid) or 'none'}")
+                                  f"{suggest(part, valid)}; valid: {', '.join(valid) or 'none'}")
         if len(values) == 0:
             raise where.error((*at, key), "a grid of 0 points; give at least one value")
         for i, value in enumerate(values):
@@ -742,7 +743,7 @@ def _build(name: str, merged: dict[str, Any], origin: _Origin, where: _Locator) 
                           f"{', '.join(tasks.TASKS)}", context)
     if task_name not in tasks.TASKS:
         raise where.error(origin.path("task.name"), f"unknown task {task_name!r}"
-                          f"{_suggest(task_name, tasks.TASKS)}; valid tasks: "
+                          f"{suggest(task_name, tasks.TASKS)}; valid tasks: "
                           f"{', '.join(tasks.TASKS)}", context)
     full = _merge(core_config.paper_defaults(task_name), merged)
     try:
@@ -756,7 +757,7 @@ def _build(name: str, merged: dict[str, Any], origin: _Origin, where: _Locator) 
         raise where.error(origin.path(exc.key), exc.message, context) from None
     if cfg.task.reward is not None and cfg.task.reward not in task.rewards:
         raise where.error(origin.path("task.reward"), f"unknown reward {cfg.task.reward!r} "
-                          f"for task {task_name!r}{_suggest(cfg.task.reward, task.rewards)}; "
+                          f"for task {task_name!r}{suggest(cfg.task.reward, task.rewards)}; "
                           f"valid rewards: {', '.join(task.rewards)}", context)
     if cfg.trial.x0 is not None and len(cfg.trial.x0) != task.n:
         raise where.error(origin.path("trial.x0"), f"has {len(cfg.trial.x0)} entries; task "
@@ -810,6 +811,6 @@ def field_names(cls: type) -> list[str]:
 
 __all__ = [
     "MIRRORS", "SPEC_VERSION", "Condition", "ConditionModel", "RunModel", "Spec",
-    "SpecError", "SpecModel", "apply_sets", "builtin_specs", "dump_yaml", "expand",
-    "field_names", "find_spec", "load", "loads", "parse_set",
+    "SpecError", "SpecModel", "apply_sets", "builtin_dirs", "builtin_specs", "dump_yaml", "expand",
+    "field_names", "find_spec", "load", "loads", "parse_set", "suggest",
 ]
