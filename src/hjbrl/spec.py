@@ -598,7 +598,7 @@ def _check_sweep(sweep: Mapping[str, list[Any]], at: tuple, where: _Locator) -> 
                 break  # task parameters are checked by hjbrl.core.tasks.make
             valid = _run_fields(parts[:i])
             if part not in valid:
-                what = "key" if i == 0 else f"key of {'.'.join(parts[:i])}"
+                what = "section" if i == 0 else f"key in {'.'.join(parts[:i])}:"
                 raise where.error((*at, key), f"unknown {what} {part!r}"
                                   f"{suggest(part, valid)}; valid: {', '.join(valid) or 'none'}")
         if len(values) == 0:
@@ -736,7 +736,7 @@ class _Origin:
 def _build(name: str, merged: dict[str, Any], origin: _Origin, where: _Locator) -> RunConfig:
     from hjbrl.core import tasks  # the task registry; imported only when a spec is built
 
-    context = f" (condition {name!r})" if name else ""
+    context = f" (while building condition {name!r})" if name else ""
     task_name = merged.get("task", {}).get("name")
     if task_name is None:
         raise where.error(("defaults", "task", "name"), "required: name the task, one of "
