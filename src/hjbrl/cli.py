@@ -16,7 +16,7 @@ from rich.console import Console
 from rich.table import Table
 
 import hjbrl
-from hjbrl import plots, results, runner, spec
+from hjbrl import figures, plots, report, results, runner, spec
 from hjbrl.spec import SpecError
 
 
@@ -39,7 +39,8 @@ app = typer.Typer(
 )
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
-BAD_INPUT = (SpecError, runner.RunnerError, plots.PlotError)
+BAD_INPUT = (SpecError, runner.RunnerError, plots.PlotError, figures.FigureError,
+             report.ReportError)
 
 
 def _console() -> Console:
@@ -372,6 +373,47 @@ def evaluate(
     except BAD_INPUT as exc:
         _fail(exc)
     typer.echo(str(path))
+
+
+@app.command(name="report", epilog=_examples(
+    "hjbrl report                      # every results folder under results/",
+    "hjbrl report results/fig5 results/fig10 --out results/REPRODUCTION.md"))
+def report_(
+    results_dirs: Annotated[list[Path] | None, typer.Argument(
+        metavar="[RESULTS_DIR]...", show_default=False,
+        help="Folders written by hjbrl run (default: every one under --root).")] = None,
+    root: Annotated[Path, typer.Option(metavar="DIR", help="Where to look for results "
+                                       "folders when none are given.")] = Path("results"),
+    out: Annotated[Path | None, typer.Option(metavar="FILE", help="The report "
+                                             "(default: ROOT/REPRODUCTION.md).")] = None,
+) -> None:
+    """Write REPRODUCTION.md: each claim of the paper, what was measured, and a verdict."""
+    try:
+        dirs = list(results_dirs or report.find_results(root))
+        if not dirs:
+            raise report.ReportError(f"{root}: no results folders (run hjbrl run first)")
+        path = report.write_report(dirs, out or root / "REPRODUCTION.md")
+    except BAD_INPUT as exc:
+        _fail(exc)
+    typer.echo(str(path))
+
+
+@app.command(epilog=_examples("hjbrl bench", "hjbrl bench --task cartpole --method vg-exact"))
+def bench(
+    task: Annotated[str | None, typer.Option(metavar="TASK", help="pendulum or cartpole "
+                                             "(default: both).")] = None,
+    method: Annotated[str | None, typer.Option(metavar="METHOD", help="e.g. vg-exact, "
+                                               "vg-learned, actor-critic (default: all).")
+                      ] = None,
+) -> None:
+    """Measure learning throughput (run-steps per second) against the straightforward
+    baseline, in one process run; prints ratios and the basis-count table."""
+    from hjbrl import bench as bench_mod
+
+    try:
+        typer.echo(bench_mod.main(task, method))
+    except (ValueError, ImportError) as exc:
+        _fail(exc)
 
 
 def main() -> None:
