@@ -129,7 +129,7 @@ def test_lazy_trace_equals_dense_trace():
             D, C = 1.0, 0.0
         D *= lam
         fast.net_features(gi, gf, cen, x, F, False)
-        fast.trace_add(W, E, C, F, dt / D)
+        fast.trace_add(W, E, F, dt / D, C * dt / D)
         C += alpha * D
     np.testing.assert_allclose(D * E, e, atol=1e-14)
     np.testing.assert_allclose(W + C * E, w, atol=1e-12)
@@ -172,6 +172,9 @@ def _assert_same_runs(ref, got, w_rtol=1e-8, r_atol=1e-9):
     ("cartpole", "value-gradient", "exact", {"trial": {"terminal": "boundary"}}),
     ("cartpole", "value-gradient", "learned",
      {"task": {"name": "cartpole", "params": {"terminal_duration": 0.0}}}),
+    # a long frozen terminal period: the lazy trace is folded inside it
+    ("cartpole", "actor-critic", "exact",
+     {"task": {"name": "cartpole", "params": {"terminal_duration": 4.0}}}),
 ])
 def test_fast_path_matches_reference(task, method, gain, extra):
     stop = {"max_trials": 3 if task == "pendulum" else 6}

@@ -401,30 +401,147 @@ def net_read_lazy(Wt, E, C, F, grad, gradE, deriv, withE):
 
 
 @_njit(fastmath=_FASTMATH)
-def trace_add(Wt, E, C, F, beta):
-    """The lazy trace's part of Eq. 17 on the window: E += beta b(x), W -= C beta b(x)
-    (beta = dt / D), which adds dt b(x) to the trace e = D E and leaves w = W + C E
-    unchanged."""
+def trace_add(Wt, E, F, beta, gamma):
+    """E += beta b(x), W -= gamma b(x) on the window. With gamma = C beta (beta = dt / D)
+    this is the lazy trace's part of Eq. 17: it adds dt b(x) to the trace e = D E and
+    leaves the weights w = W + C E unchanged."""
     IDX, B1, _, OFF, BO, _, _, WIN = F
     last = IDX.shape[0] - 1
     wl = WIN[last]
     b = B1[last]
     cont = _contiguous(F)
     for o in range(OFF.shape[0]):
-        cb = beta * BO[o]
+        cb, cw = beta * BO[o], gamma * BO[o]
         if cont:
             base = OFF[o] + IDX[last, 0]
             wr, er = Wt[base:base + wl], E[base:base + wl]
             for j in range(wl):
-                dE = cb * b[j]
-                er[j] += dE
-                wr[j] -= C * dE
+                er[j] += cb * b[j]
+                wr[j] -= cw * b[j]
         else:
             for j in range(wl):
                 k = OFF[o] + IDX[last, j]
-                dE = cb * b[j]
+                E[k] += cb * b[j]
+                Wt[k] -= cw * b[j]
+
+
+@_njit()
+def net_sum_sq(F):
+    """sum_k b_k(x)^2 over the window = prod_d sum_i b_{d,i}^2 (the basis factorizes)."""
+    B1, WIN = F[1], F[7]
+    out = 1.0
+    for d in range(B1.shape[0]):
+        t = 0.0
+        for j in range(WIN[d]):
+            t += B1[d, j] * B1[d, j]
+        out *= t
+    return out
+
+
+@_njit()
+def same_window(F1, F2):
+    """Whether two states have the same local window (the same first centre per dimension)."""
+    IDX1, IDX2 = F1[0], F2[0]
+    for d in range(IDX1.shape[0]):  # noqa: SIM110 - a plain loop compiles to the simplest code
+        if IDX1[d, 0] != IDX2[d, 0]:
+            return False
+    return True
+
+
+@_njit(fastmath=_FASTMATH)
+def trace_add_read_lazy(Wt, E, C, Ft, beta, F, grad, gradE, deriv):
+    """``trace_add(Wt, E, C, Ft, beta)`` then ``net_read_lazy(Wt, E, C, F, grad, gradE,
+    deriv, True)`` in one pass over the window, for two states with the same window
+    (same_window(Ft, F)): the trace's b(x(t)) is added and V at x(t + dt) read row by row.
+    """
+    IDX, B1, DB1, OFF, BO, G, GE, WIN = F
+    BOt, bt = Ft[4], Ft[1][IDX.shape[0] - 1]
+    last = IDX.shape[0] - 1
+    wl = WIN[last]
+    b, db = B1[last], DB1[last]
+    cont = _contiguous(F)
+    g_last = gE_last = 0.0
+    for o in range(OFF.shape[0]):
+        s0 = s1 = e0 = e1 = 0.0
+        cb = beta * BOt[o]
+        if cont:
+            base = OFF[o] + IDX[last, 0]
+            wr, er = Wt[base:base + wl], E[base:base + wl]
+            for j in range(wl):
+                dE = cb * bt[j]
+                ek = er[j] + dE
+                wv = wr[j] - C * dE
+                er[j] = ek
+                wr[j] = wv
+                wk = wv + C * ek
+                s0 += wk * b[j]
+                s1 += wk * db[j]
+                e0 += ek * b[j]
+                e1 += ek * db[j]
+        else:
+            for j in range(wl):
+                k = OFF[o] + IDX[last, j]
+                dE = cb * bt[j]
                 E[k] += dE
                 Wt[k] -= C * dE
+                wk = Wt[k] + C * E[k]
+                s0 += wk * b[j]
+                s1 += wk * db[j]
+                e0 += E[k] * b[j]
+                e1 += E[k] * db[j]
+        G[0, o] = s0
+        GE[0, o] = e0
+        g_last += BO[o] * s1
+        gE_last += BO[o] * e1
+    V = _contract_outer(F, G, grad, deriv)
+    VE = _contract_outer(F, GE, gradE, deriv)
+    if deriv:
+        grad[last] = g_last
+        gradE[last] = gE_last
+    return V, VE
+
+
+@_njit(fastmath=_FASTMATH)
+def net_read_1d(w, F):
+    """sum_k w_k b_k(x) for plain weights ``w`` (K,) (the actor's output, one action)."""
+    IDX, B1, _, OFF, BO, _, _, WIN = F
+    last = IDX.shape[0] - 1
+    wl = WIN[last]
+    b = B1[last]
+    cont = _contiguous(F)
+    V = 0.0
+    for o in range(OFF.shape[0]):
+        s0 = 0.0
+        if cont:
+            base = OFF[o] + IDX[last, 0]
+            wr = w[base:base + wl]
+            for j in range(wl):
+                s0 += wr[j] * b[j]
+        else:
+            for j in range(wl):
+                s0 += w[OFF[o] + IDX[last, j]] * b[j]
+        V += BO[o] * s0
+    return V
+
+
+@_njit(fastmath=_FASTMATH)
+def net_add_1d(w, F, coef):
+    """w_k += coef b_k(x) on the window (the actor's update Eq. 20, one action)."""
+    IDX, B1, _, OFF, BO, _, _, WIN = F
+    last = IDX.shape[0] - 1
+    wl = WIN[last]
+    b = B1[last]
+    cont = _contiguous(F)
+    for o in range(OFF.shape[0]):
+        cb = coef * BO[o]
+        if cont:
+            base = OFF[o] + IDX[last, 0]
+            wr = w[base:base + wl]
+            for j in range(wl):
+                wr[j] += cb * b[j]
+        else:
+            for j in range(wl):
+                w[OFF[o] + IDX[last, j]] += cb * b[j]
 
 
 @_njit()
@@ -485,6 +602,50 @@ def fold(Wt, E, C, D):
 
 
 @_njit()
+def _frozen_period(vw, ve, C, D, V, VE, F, k, ret, disc, sc):
+    """The frozen terminal period after a failure (trial.terminal = "frozen"): n_term steps
+    at the failed state x with r = the terminal reward, in which only the value learns
+    (loop._step with x(t + dt) = x(t)). With x fixed, each step's V(x(t + dt); w(t)) is
+    V(x(t); w(t)), the trace adds the same dt b(x), and V moves by the step's weight
+    update alone: V <- V + dt eta delta D sum_k E_k b_k, where sum_k E_k b_k grows by
+    (dt / D) sum_k b_k^2. So the steps are scalar recurrences; the window's additions to E
+    and W are summed and applied once at the end (or before a fold).
+
+    Returns (C, D, k, return, discounted return, bad) after the period.
+    """
+    dt, tau, eta, lam = sc[S_DT], sc[S_TAU], sc[S_ETA], 1.0 - sc[S_DT] / sc[S_KAPPA]
+    r_term = sc[S_TERM_R]
+    bb = net_sum_sq(F)
+    a = h = 0.0  # pending: E += a b(x), W -= h b(x) on the window
+    bad = False
+    for _ in range(int(sc[S_N_TERM])):
+        if abs(D * lam) < sc[S_FOLD]:
+            trace_add(vw, ve, F, a, h)
+            a = h = 0.0
+            fold(vw, ve, C, D)
+            VE *= D
+            D, C = 1.0, 0.0
+        D *= lam
+        beta = dt / D
+        a += beta  # the trace's e += dt b(x), Eq. 17
+        h += C * beta
+        VE += beta * bb
+        delta = r_term + ((1.0 - dt / tau) * V - V) / dt  # Eq. 13 with V(t + dt) = V(t)
+        step_w = (dt * eta * delta) * D
+        C += step_w
+        V = V + step_w * VE
+        t_start = k * dt
+        k += 1
+        ret += dt * r_term
+        disc += dt * np.exp(-t_start / tau) * r_term
+        if not np.isfinite(delta):
+            bad = True
+            break
+    trace_add(vw, ve, F, a, h)
+    return C, D, k, ret, disc, bad
+
+
+@_njit()
 def _sigmoid(z):
     return (2.0 / np.pi) * np.arctan(0.5 * np.pi * z)  # s(z) = (2/pi) arctan(pi z / 2), Sec. 5
 
@@ -493,8 +654,8 @@ def _sigmoid(z):
 def _trial(task, tp, reward, method, learned, sc, u_max, x0, n0, noise,
            vw, ve, vgi, vgf, vcen, aw, agi, agf, acen, mw, mgi, mgf, mcen):
     """Learn one trial of one run from x(0) = x0, n(0) = n0 with the white noise ``noise``
-    (steps, m), updating the weights in place: ``vw`` (K,) value, ``aw`` (K_A, m) actor,
-    ``mw`` (K_M, n) model; ``ve`` (K,) is scratch for the trace.
+    (steps, m), updating the weights in place: ``vw`` (K,) value, ``aw`` (m, K_A) actor
+    (one row per action), ``mw`` (K_M, n) model; ``ve`` (K,) is scratch for the trace.
 
     Returns (steps, t_up, return, discounted return, duration, terminated, bad, diverged)
     as loop.run_batch books them: steps and duration count the physics steps (to the
@@ -529,7 +690,6 @@ def _trial(task, tp, reward, method, learned, sc, u_max, x0, n0, noise,
     Dsc, C = 1.0, 0.0
     # actor / model networks
     fa = net_alloc(agi)
-    A = np.empty(m)
     fm = net_alloc(mgi)
     z = np.empty(mgi.shape[1])
     fhat = np.empty(n)
@@ -538,71 +698,66 @@ def _trial(task, tp, reward, method, learned, sc, u_max, x0, n0, noise,
     net_features(vgi, vgf, vcen, x, fv, deriv)
     V, _ = net_read_lazy(vw, ve, C, fv, dVdx, dVEdx, deriv, NO)  # V(x(0)), Eq. 32
     k = 0  # steps of the trial, the terminal period included
-    term = 0  # steps left in the frozen terminal period after a failure
     fail_k = 0  # physics steps up to the failure
     t_up = ret = disc = 0.0
     bad = False
     while True:
-        frozen = term > 0  # no physics, r = the terminal reward; only the critic learns
         # 1. V and dV/dx at x(t) (Eq. 32) are known: from the read at x(0), then from the
         #    previous step's read at x(t) and its weight update (below).
-        #    The trace of Eq. 17, lazily: e <- lam e is D <- lam D (folded first if D would
-        #    fall below FOLD), e += dt b(x(t)) touches the window (and leaves w unchanged)
+
+        # 2. exploration (Sec. 5) and the policy
+        for j in range(m):
+            nz[j] = a_n * nz[j] + s_n * noise[k, j]
+        y = (sc[S_V1] - V) / (sc[S_V1] - sc[S_V0])
+        if y < 0.0:
+            y = 0.0
+        elif y > 1.0:
+            y = 1.0
+        sigma = sc[S_SIGMA0] * y
+        if vg:
+            if learned:  # Eq. 37: df/du ~ sum_k w^M_k db_k(x, u)/du at u = 0
+                z[:n] = x
+                z[n:] = 0.0
+                net_features(mgi, mgf, mcen, z, fm, YES)
+                net_read(mw, fm, fhat, jac, YES)
+                gain[:, :] = jac[:, n:]
+            else:
+                task_gain(task, tp, x, gain)
+            for j in range(m):
+                drive = 0.0
+                for i in range(n):
+                    drive += gain[i, j] * dVdx[i]
+                if c == 0.0:  # bang-bang, Eq. 25
+                    u[j] = u_max[j] * np.sign(drive)
+                else:  # Eq. 24 / 34
+                    u[j] = u_max[j] * _sigmoid(drive / c + sigma * nz[j])
+        else:  # actor, Eq. 19 / 33
+            net_features(agi, agf, acen, x, fa, NO)
+            for j in range(m):
+                u[j] = u_max[j] * _sigmoid(net_read_1d(aw[j], fa) + sigma * nz[j])
+
+        # 3. physics and reward r = R(x) - S(u) (Eq. 21-23)
+        rk4(task, tp, x, u, dt, x1, k1, k2, k3, k4, tmp)
+        r = task_reward(task, reward, x)
+        if c != 0.0:
+            for j in range(m):
+                r -= -c * (4.0 * u_max[j] / np.pi**2) * np.log(
+                    np.cos(0.5 * np.pi * u[j] / u_max[j]))
+        failed = task_failed(task, tp, x1)
+        net_features(vgi, vgf, vcen, x1, fv1, deriv)
+        # The trace of Eq. 17, lazily: e <- lam e is D <- lam D (folded first if D would
+        # fall below FOLD), e += dt b(x(t)) touches the window (and leaves w unchanged).
+        # Then V(x(t + dt)) with the weights w(t), and sum_k E_k b_k(x(t + dt)) for below:
+        # in one pass if x(t) and x(t + dt) share their window (most steps).
         if abs(Dsc * lam) < sc[S_FOLD]:
             fold(vw, ve, C, Dsc)
             Dsc, C = 1.0, 0.0
         Dsc *= lam
-        trace_add(vw, ve, C, fv, dt / Dsc)
-
-        failed = False
-        if frozen:
-            r = r_term
-            fnext = fv  # x(t + dt) = x(t)
+        if same_window(fv, fv1):
+            V1, VE1 = trace_add_read_lazy(vw, ve, C, fv, dt / Dsc, fv1, dVdx, dVEdx, deriv)
         else:
-            # 2. exploration (Sec. 5) and the policy
-            for j in range(m):
-                nz[j] = a_n * nz[j] + s_n * noise[k, j]
-            y = (sc[S_V1] - V) / (sc[S_V1] - sc[S_V0])
-            if y < 0.0:
-                y = 0.0
-            elif y > 1.0:
-                y = 1.0
-            sigma = sc[S_SIGMA0] * y
-            if vg:
-                if learned:  # Eq. 37: df/du ~ sum_k w^M_k db_k(x, u)/du at u = 0
-                    z[:n] = x
-                    z[n:] = 0.0
-                    net_features(mgi, mgf, mcen, z, fm, YES)
-                    net_read(mw, fm, fhat, jac, YES)
-                    gain[:, :] = jac[:, n:]
-                else:
-                    task_gain(task, tp, x, gain)
-                for j in range(m):
-                    drive = 0.0
-                    for i in range(n):
-                        drive += gain[i, j] * dVdx[i]
-                    if c == 0.0:  # bang-bang, Eq. 25
-                        u[j] = u_max[j] * np.sign(drive)
-                    else:  # Eq. 24 / 34
-                        u[j] = u_max[j] * _sigmoid(drive / c + sigma * nz[j])
-            else:  # actor, Eq. 19 / 33
-                net_features(agi, agf, acen, x, fa, NO)
-                net_read(aw, fa, A, jac, NO)
-                for j in range(m):
-                    u[j] = u_max[j] * _sigmoid(A[j] + sigma * nz[j])
-
-            # 3. physics and reward r = R(x) - S(u) (Eq. 21-23)
-            rk4(task, tp, x, u, dt, x1, k1, k2, k3, k4, tmp)
-            r = task_reward(task, reward, x)
-            if c != 0.0:
-                for j in range(m):
-                    r -= -c * (4.0 * u_max[j] / np.pi**2) * np.log(
-                        np.cos(0.5 * np.pi * u[j] / u_max[j]))
-            failed = task_failed(task, tp, x1)
-            net_features(vgi, vgf, vcen, x1, fv1, deriv)
-            fnext = fv1
-        # V(x(t + dt)) with the weights w(t); also sum_k E_k b_k(x(t + dt)) for below
-        V1, VE1 = net_read_lazy(vw, ve, C, fnext, dVdx, dVEdx, deriv, YES)
+            trace_add(vw, ve, fv, dt / Dsc, C * dt / Dsc)
+            V1, VE1 = net_read_lazy(vw, ve, C, fv1, dVdx, dVEdx, deriv, YES)
 
         # 4. TD error, Eq. 13 (Delta-t = dt); at a failure under the boundary rule, V(t) is
         #    the value of the terminal period
@@ -617,10 +772,9 @@ def _trial(task, tp, reward, method, learned, sc, u_max, x0, n0, noise,
         if deriv:
             for i in range(dVdx.shape[0]):
                 dVdx[i] += step_w * dVEdx[i]
-        if frozen:
-            pass  # the actor and the model learn only from real transitions
-        elif not vg:  # Eq. 20: w^A += dt eta^A delta n b(x)
-            net_add(aw, fa, dt * (sc[S_ETA_A] * delta), nz)
+        if not vg:  # Eq. 20: w^A += dt eta^A delta n b(x)
+            for j in range(m):
+                net_add_1d(aw[j], fa, dt * (sc[S_ETA_A] * delta) * nz[j])
         elif learned:  # Eq. 36: w^M += dt eta^M (x_dot - f_hat(x, u)) b(x, u)
             z[:n] = x
             z[n:] = u
@@ -633,28 +787,22 @@ def _trial(task, tp, reward, method, learned, sc, u_max, x0, n0, noise,
         # bookkeeping (loop.run_batch)
         t_start = k * dt
         k += 1
-        if not frozen and task_up(task, x1):
+        if task_up(task, x1):
             t_up += dt
         ret += dt * r
         disc += dt * np.exp(-t_start / tau) * r
         bad = not np.isfinite(delta)
+        x, x1 = x1, x
+        fv, fv1 = fv1, fv
         if failed:
             fail_k = k
-        if ends_at_failure:
-            ended = failed or k >= steps or bad
-            if failed:
+            if ends_at_failure:  # the terminal period's exact value (boundary rule)
                 ret += r_term * sc[S_TERM_T]
                 disc += np.exp(-k * dt / tau) * sc[S_V_TERM]
-        else:
-            if failed:
-                term = n_term
-            elif frozen:
-                term -= 1
-            ended = (frozen and term == 0) or (not frozen and not failed and k >= steps) or bad
-        if not frozen:
-            x, x1 = x1, x
-            fv, fv1 = fv1, fv
-        if ended:
+            elif not bad:  # the frozen terminal period at x, then the trial ends
+                C, Dsc, k, ret, disc, bad = _frozen_period(vw, ve, C, Dsc, V, VE1, fv, k,
+                                                           ret, disc, sc)
+        if failed or bad or k >= steps:
             break
 
     fold(vw, ve, C, Dsc)
@@ -677,15 +825,22 @@ def available() -> bool:
 
 def supports(cfg: RunConfig) -> bool:
     """Whether :func:`run_batch` implements this configuration (see the module docstring)."""
+    return _setup(cfg) is not None
+
+
+def _setup(cfg: RunConfig):
+    """loop.setup(cfg) if the fast path supports the configuration, else None."""
     p, v = cfg.policy, cfg.value
     if (cfg.task.name not in TASK_CODES or p.method not in METHOD_CODES
             or v.rule != "eligibility" or not v.kappa > cfg.trial.dt):
-        return False
+        return None
     try:
         su = loop.setup(cfg)
     except ValueError:
-        return False  # let the reference raise its error
-    return (cfg.task.name, su.reward) in REWARD_CODES and bool(np.all(np.isfinite(su.task.u_max)))
+        return None  # let the reference raise its error
+    if (cfg.task.name, su.reward) not in REWARD_CODES or not np.all(np.isfinite(su.task.u_max)):
+        return None
+    return su
 
 
 def _grid_arrays(grid) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -729,10 +884,10 @@ def run_batch(cfg: RunConfig, seeds: Sequence[np.random.SeedSequence],
     """
     if not _NUMBA:
         raise ValueError("the fast path needs numba (pip install hjbrl[fast])")
-    if not supports(cfg):
+    su = _setup(cfg)
+    if su is None:
         raise ValueError("the fast path does not support this configuration; use "
                          "hjbrl.core.loop.run_batch")
-    su = loop.setup(cfg)
     task, p = su.task, cfg.policy
     ac = p.method == "actor-critic"
     learned = p.method == "value-gradient" and p.gain == "learned"
@@ -746,13 +901,10 @@ def run_batch(cfg: RunConfig, seeds: Sequence[np.random.SeedSequence],
 
 def _run_one(su, consts, vg, ag, mg, seed, rid, progress) -> loop.RunResult:
     cfg, task = su.cfg, su.task
-    params = {"value": np.zeros(su.value_grid.K)}
-    if su.cfg.policy.method == "actor-critic":
-        params["actor"] = np.zeros((su.actor_grid.K, task.m))
-    if consts[4]:
-        params["model"] = np.zeros((su.model_grid.K, task.n))
-    aw = params.get("actor", np.zeros((1, task.m)))
-    mw = params.get("model", np.zeros((1, task.n)))
+    ac, learned = cfg.policy.method == "actor-critic", consts[4]
+    w = np.zeros(su.value_grid.K)  # V(x) = 0 at the start, as loop._init_params
+    aw = np.zeros((task.m, su.actor_grid.K if ac else 1))  # the actor, one row per action
+    mw = np.zeros((su.model_grid.K if learned else 1, task.n))
     trace = np.zeros(su.value_grid.K)
     rng = np.random.default_rng(seed)
     records: list[tuple] = []
@@ -760,7 +912,7 @@ def _run_one(su, consts, vg, ag, mg, seed, rid, progress) -> loop.RunResult:
     while True:
         x0, n0, buf = loop._start_trial(su, rng)
         k, t_up, ret, disc, T_end, terminated, bad, out_of_range = _trial(
-            *consts, x0, n0, buf, params["value"], trace, *vg, aw, *ag, mw, *mg)
+            *consts, x0, n0, buf, w, trace, *vg, aw, *ag, mw, *mg)
         total += k
         bad_w = out_of_range or bad
         success = bool(t_up > cfg.trial.success_time)
@@ -776,8 +928,12 @@ def _run_one(su, consts, vg, ag, mg, seed, rid, progress) -> loop.RunResult:
             break
     cols = list(zip(*records, strict=True))
     trials = {name: np.asarray(col) for name, col in zip(loop.TRIAL_COLUMNS, cols, strict=True)}
-    return loop.RunResult(trials, crit, crit is not None, diverged, total,
-                          {k: v.copy() for k, v in params.items()})
+    params = {"value": w}
+    if ac:
+        params["actor"] = np.ascontiguousarray(aw.T)
+    if learned:
+        params["model"] = mw
+    return loop.RunResult(trials, crit, crit is not None, diverged, total, params)
 
 
 __all__ = ["FOLD_BELOW", "available", "run_batch", "supports"]
