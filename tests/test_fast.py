@@ -87,12 +87,13 @@ def test_network_kernels_match_ngnet(n, periodic, tol):
     x = rng.uniform(np.array(low) - 1.5, np.array(high) + 1.5, (30, D))
     W, E = rng.standard_normal(grid.K), rng.standard_normal(grid.K)
     C = 0.3
-    Wv = rng.standard_normal((grid.K, 2))
+    Wv = rng.standard_normal(grid.K)
     feats = ngnet.features(grid, x)
     V_ref, dV_ref = ngnet.value_grad((W + C * E)[None].repeat(30, 0), feats)
     VE_ref, dVE_ref = ngnet.value_grad(E[None].repeat(30, 0), feats)
+    Vv_ref, dVv_ref = ngnet.value_grad(Wv[None].repeat(30, 0), feats)
     F = fast.net_alloc(gi)
-    grad, gradE, out, jac = np.empty(D), np.empty(D), np.empty(2), np.empty((2, D))
+    grad, gradE = np.empty(D), np.empty(D)
     for i in range(len(x)):
         fast.net_features(gi, gf, cen, x[i], F, True)
         V, VE = fast.net_read_lazy(W, E, C, F, grad, gradE, True, True)
@@ -100,11 +101,9 @@ def test_network_kernels_match_ngnet(n, periodic, tol):
         assert abs(VE - VE_ref[i]) <= 1e-12
         np.testing.assert_allclose(grad, dV_ref[i], atol=1e-11)
         np.testing.assert_allclose(gradE, dVE_ref[i], atol=1e-11)
-        fast.net_read(Wv, F, out, jac, True)
-        wl = ngnet.gather(Wv[None], ngnet.Features(feats.idx[i : i + 1], feats.b[i : i + 1],
-                                                   feats.db[i : i + 1]))[0]
-        np.testing.assert_allclose(out, wl.T @ feats.b[i], atol=1e-12)
-        np.testing.assert_allclose(jac, wl.T @ feats.db[i], atol=1e-11)
+        Vv, dVv = fast.net_read_1d(Wv, F, True)
+        assert abs(Vv - Vv_ref[i]) <= 1e-12
+        assert abs(dVv - dVv_ref[i, -1]) <= 1e-11
 
 
 def test_lazy_trace_equals_dense_trace():
@@ -136,6 +135,33 @@ def test_lazy_trace_equals_dense_trace():
     fast.fold(W, E, C, D)
     np.testing.assert_allclose(W, w, atol=1e-12)
     np.testing.assert_allclose(E, e, atol=1e-14)
+
+
+@pytest.mark.parametrize("last_periodic", [False, True])
+def test_one_pass_trace_and_read_equals_two_passes(last_periodic):
+    """A wrapping window; with the periodic dimension last, its rows are not contiguous."""
+    periodic = (False, False, False, True) if last_periodic else (False, False, True, False)
+    grid = ngnet.make_grid((7, 7, 15, 15), (-2.4, -3, -np.pi, -np.pi), (2.4, 3, np.pi, np.pi),
+                           periodic, 1.0, 1e-6)
+    gi, gf, cen = fast._grid_arrays(grid)
+    Ft, F1 = fast.net_alloc(gi), fast.net_alloc(gi)
+    rng = np.random.default_rng(3)
+    x = np.array([0.1, -0.2, 3.1, 3.1])  # the periodic window wraps around
+    fast.net_features(gi, gf, cen, x, Ft, True)
+    fast.net_features(gi, gf, cen, x + 0.01, F1, True)
+    assert fast.same_window(Ft, F1)
+    assert fast._contiguous(F1) != last_periodic
+    W, E = rng.standard_normal(grid.K), rng.standard_normal(grid.K)
+    W2, E2 = W.copy(), E.copy()
+    g1, gE1, g2, gE2 = (np.empty(4) for _ in range(4))
+    C, beta = 0.7, 0.3
+    V, VE = fast.trace_add_read_lazy(W, E, C, Ft, beta, F1, g1, gE1, True)
+    fast.trace_add(W2, E2, Ft, beta, C * beta)
+    V2, VE2 = fast.net_read_lazy(W2, E2, C, F1, g2, gE2, True, True)
+    np.testing.assert_allclose([V, VE], [V2, VE2], rtol=1e-13)
+    np.testing.assert_allclose(np.concatenate([g1, gE1]), np.concatenate([g2, gE2]), rtol=1e-12)
+    np.testing.assert_allclose(W, W2, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(E, E2, rtol=0, atol=1e-15)
 
 
 # ---------------------------------------------------------------------------------------

@@ -502,31 +502,41 @@ def trace_add_read_lazy(Wt, E, C, Ft, beta, F, grad, gradE, deriv):
 
 
 @_njit(fastmath=_FASTMATH)
-def net_read_1d(w, F):
-    """sum_k w_k b_k(x) for plain weights ``w`` (K,) (the actor's output, one action)."""
-    IDX, B1, _, OFF, BO, _, _, WIN = F
+def net_read_1d(w, F, dlast):
+    """sum_k w_k b_k(x) for plain weights ``w`` (K,) (an actor's or model's output) and, if
+    ``dlast``, its derivative in the last input dimension: returns (value, derivative)."""
+    IDX, B1, DB1, OFF, BO, _, _, WIN = F
     last = IDX.shape[0] - 1
     wl = WIN[last]
-    b = B1[last]
+    b, db = B1[last], DB1[last]
     cont = _contiguous(F)
-    V = 0.0
+    V = dV = 0.0
     for o in range(OFF.shape[0]):
-        s0 = 0.0
+        s0 = s1 = 0.0
         if cont:
             base = OFF[o] + IDX[last, 0]
             wr = w[base:base + wl]
-            for j in range(wl):
-                s0 += wr[j] * b[j]
+            if dlast:
+                for j in range(wl):
+                    s0 += wr[j] * b[j]
+                    s1 += wr[j] * db[j]
+            else:
+                for j in range(wl):
+                    s0 += wr[j] * b[j]
         else:
             for j in range(wl):
-                s0 += w[OFF[o] + IDX[last, j]] * b[j]
+                wk = w[OFF[o] + IDX[last, j]]
+                s0 += wk * b[j]
+                s1 += wk * db[j]
         V += BO[o] * s0
-    return V
+        dV += BO[o] * s1
+    return V, dV
 
 
 @_njit(fastmath=_FASTMATH)
 def net_add_1d(w, F, coef):
-    """w_k += coef b_k(x) on the window (the actor's update Eq. 20, one action)."""
+    """w_k += coef b_k(x) on the window (the updates of an actor's or model's output,
+    Eq. 20 and 36)."""
     IDX, B1, _, OFF, BO, _, _, WIN = F
     last = IDX.shape[0] - 1
     wl = WIN[last]
@@ -542,41 +552,6 @@ def net_add_1d(w, F, coef):
         else:
             for j in range(wl):
                 w[OFF[o] + IDX[last, j]] += cb * b[j]
-
-
-@_njit()
-def net_read(Wv, F, out, grad, deriv):
-    """A vector-output network sum_k w_k b_k(x), Wv (K, p) -> ``out`` (p,), and, if
-    ``deriv``, its Jacobian sum_k w_k db_k/dx -> ``grad`` (p, D). Plain (not lazy) weights."""
-    IDX, B1, DB1, OFF, BO, G, _, WIN = F
-    last = IDX.shape[0] - 1
-    for p in range(Wv.shape[1]):
-        g_last = 0.0
-        for o in range(OFF.shape[0]):
-            s0 = 0.0
-            s1 = 0.0
-            for j in range(WIN[last]):
-                wk = Wv[OFF[o] + IDX[last, j], p]
-                s0 += wk * B1[last, j]
-                s1 += wk * DB1[last, j]
-            G[0, o] = s0
-            g_last += BO[o] * s1
-        out[p] = _contract_outer(F, G, grad[p], deriv)
-        if deriv:
-            grad[p, last] = g_last
-
-
-@_njit()
-def net_add(Wv, F, coef, vec):
-    """Wv[k, p] += (coef b_k) vec[p] on the window (the local updates Eq. 20 and 36)."""
-    IDX, B1, _, OFF, BO, _, _, WIN = F
-    last = IDX.shape[0] - 1
-    for o in range(OFF.shape[0]):
-        for j in range(WIN[last]):
-            k = OFF[o] + IDX[last, j]
-            cb = coef * (BO[o] * B1[last, j])
-            for p in range(Wv.shape[1]):
-                Wv[k, p] += cb * vec[p]
 
 
 @_njit()
@@ -655,7 +630,8 @@ def _trial(task, tp, reward, method, learned, sc, u_max, x0, n0, noise,
            vw, ve, vgi, vgf, vcen, aw, agi, agf, acen, mw, mgi, mgf, mcen):
     """Learn one trial of one run from x(0) = x0, n(0) = n0 with the white noise ``noise``
     (steps, m), updating the weights in place: ``vw`` (K,) value, ``aw`` (m, K_A) actor
-    (one row per action), ``mw`` (K_M, n) model; ``ve`` (K,) is scratch for the trace.
+    (one row per action), ``mw`` (n, K_M) model (one row per state derivative, over
+    (x, u) with u the last input); ``ve`` (K,) is scratch for the trace.
 
     Returns (steps, t_up, return, discounted return, duration, terminated, bad, diverged)
     as loop.run_batch books them: steps and duration count the physics steps (to the
@@ -693,7 +669,6 @@ def _trial(task, tp, reward, method, learned, sc, u_max, x0, n0, noise,
     fm = net_alloc(mgi)
     z = np.empty(mgi.shape[1])
     fhat = np.empty(n)
-    jac = np.empty((n, mgi.shape[1]))
 
     net_features(vgi, vgf, vcen, x, fv, deriv)
     V, _ = net_read_lazy(vw, ve, C, fv, dVdx, dVEdx, deriv, NO)  # V(x(0)), Eq. 32
@@ -715,12 +690,12 @@ def _trial(task, tp, reward, method, learned, sc, u_max, x0, n0, noise,
             y = 1.0
         sigma = sc[S_SIGMA0] * y
         if vg:
-            if learned:  # Eq. 37: df/du ~ sum_k w^M_k db_k(x, u)/du at u = 0
+            if learned:  # Eq. 37: df/du ~ sum_k w^M_k db_k(x, u)/du at u = 0 (one action)
                 z[:n] = x
                 z[n:] = 0.0
                 net_features(mgi, mgf, mcen, z, fm, YES)
-                net_read(mw, fm, fhat, jac, YES)
-                gain[:, :] = jac[:, n:]
+                for i in range(n):
+                    gain[i, 0] = net_read_1d(mw[i], fm, YES)[1]
             else:
                 task_gain(task, tp, x, gain)
             for j in range(m):
@@ -734,7 +709,7 @@ def _trial(task, tp, reward, method, learned, sc, u_max, x0, n0, noise,
         else:  # actor, Eq. 19 / 33
             net_features(agi, agf, acen, x, fa, NO)
             for j in range(m):
-                u[j] = u_max[j] * _sigmoid(net_read_1d(aw[j], fa) + sigma * nz[j])
+                u[j] = u_max[j] * _sigmoid(net_read_1d(aw[j], fa, NO)[0] + sigma * nz[j])
 
         # 3. physics and reward r = R(x) - S(u) (Eq. 21-23)
         rk4(task, tp, x, u, dt, x1, k1, k2, k3, k4, tmp)
@@ -779,10 +754,10 @@ def _trial(task, tp, reward, method, learned, sc, u_max, x0, n0, noise,
             z[:n] = x
             z[n:] = u
             net_features(mgi, mgf, mcen, z, fm, NO)
-            net_read(mw, fm, fhat, jac, NO)
             for i in range(n):
-                fhat[i] = (x1[i] - x[i]) / dt - fhat[i]
-            net_add(mw, fm, dt * sc[S_ETA_M], fhat)
+                fhat[i] = net_read_1d(mw[i], fm, NO)[0]
+            for i in range(n):
+                net_add_1d(mw[i], fm, (dt * sc[S_ETA_M]) * ((x1[i] - x[i]) / dt - fhat[i]))
 
         # bookkeeping (loop.run_batch)
         t_start = k * dt
@@ -838,7 +813,8 @@ def _setup(cfg: RunConfig):
         su = loop.setup(cfg)
     except ValueError:
         return None  # let the reference raise its error
-    if (cfg.task.name, su.reward) not in REWARD_CODES or not np.all(np.isfinite(su.task.u_max)):
+    if ((cfg.task.name, su.reward) not in REWARD_CODES or su.task.m != 1
+            or not np.all(np.isfinite(su.task.u_max))):
         return None
     return su
 
@@ -904,7 +880,7 @@ def _run_one(su, consts, vg, ag, mg, seed, rid, progress) -> loop.RunResult:
     ac, learned = cfg.policy.method == "actor-critic", consts[4]
     w = np.zeros(su.value_grid.K)  # V(x) = 0 at the start, as loop._init_params
     aw = np.zeros((task.m, su.actor_grid.K if ac else 1))  # the actor, one row per action
-    mw = np.zeros((su.model_grid.K if learned else 1, task.n))
+    mw = np.zeros((task.n, su.model_grid.K if learned else 1))  # the model, one row per x_i
     trace = np.zeros(su.value_grid.K)
     rng = np.random.default_rng(seed)
     records: list[tuple] = []
@@ -932,7 +908,7 @@ def _run_one(su, consts, vg, ag, mg, seed, rid, progress) -> loop.RunResult:
     if ac:
         params["actor"] = np.ascontiguousarray(aw.T)
     if learned:
-        params["model"] = mw
+        params["model"] = np.ascontiguousarray(mw.T)
     return loop.RunResult(trials, crit, crit is not None, diverged, total, params)
 
 
