@@ -75,7 +75,7 @@ def test_baseline_trajectory_matches_library(name, steps):
 def test_baseline_runs_match_library(name, method, gain):
     cfg = _cfg(name, method, gain, duration=4.0 if name == "pendulum" else 2.0)
     seed = np.random.SeedSequence(9)
-    ref = loop.run_batch(cfg, [seed])[0]
+    ref = loop.run_batch(cfg, [seed], backend="numpy")[0]
     got, _ = baseline.run(cfg, seed)
     assert got.total_steps == ref.total_steps
     for col in loop.TRIAL_COLUMNS:
@@ -89,3 +89,30 @@ def test_baseline_runs_match_library(name, method, gain):
 def test_baseline_rejects_other_methods():
     with pytest.raises(ValueError, match="baseline implements"):
         baseline.run(config.from_dict({"value": {"rule": "td0"}}), np.random.SeedSequence(0))
+
+
+def test_bench_table_and_verdicts():
+    """The benchmark's table and target verdicts from made-up measurements (no timing)."""
+    from benchmarks import bench
+
+    rows = [{"task": "pendulum", "method": "value-gradient", "gain": "exact",
+             "baseline": 10_000.0, "numpy": 20_000.0, "fast": 600_000.0},
+            {"task": "cartpole", "method": "value-gradient", "gain": "exact",
+             "baseline": 1_000.0, "numpy": 2_000.0, "fast": 90_000.0}]
+    scaling = [{"grid": "7x7x15x15", "K": 11025, "L": 3136, "fast_us": 8.0, "base_us": 900.0}]
+    worker = {"rss_mb": 160.0, "import_s": 0.2, "first_call_s": 0.3}
+    text = bench._table({"rows": rows, "scaling": scaling, "rss_mb": 170.0},
+                        [("cart-pole", worker)])
+    assert "pendulum fast/baseline >= 50x: 60x MET" in text
+    assert "cart-pole >= 100,000 run-steps/s: 90,000 NOT MET" in text
+    assert "160 MB MET" in text
+    assert "11,025" in text and "3,136" in text
+
+
+def test_bench_rejects_unknown_names():
+    from hjbrl import bench
+
+    with pytest.raises(ValueError, match="unknown task"):
+        bench.main("acrobot", None)
+    with pytest.raises(ValueError, match="unknown method"):
+        bench.main(None, "q-learning")
