@@ -82,7 +82,7 @@ def _throughput(task: str, method: str, gain: str) -> dict[str, float]:
     return {
         "baseline": _best_rate(lambda: [baseline.run(cfg, seeds[0],
                                                      max_steps=BASELINE_STEPS[task])[0]]),
-        "numpy": _best_rate(lambda: loop.run_batch(cfg, seeds), reps=2),
+        "numpy": _best_rate(lambda: loop.run_batch(cfg, seeds, backend="numpy"), reps=2),
         "fast": _best_rate(lambda: fast.run_batch(long, seeds)),
     }
 

@@ -207,7 +207,7 @@ def test_fast_path_matches_reference(task, method, gain, extra):
     cfg = _cfg(task, method, gain, stop=stop, **extra)
     assert fast.supports(cfg)
     seeds = _seeds(11, 12)
-    ref = loop.run_batch(cfg, seeds)
+    ref = loop.run_batch(cfg, seeds, backend="numpy")
     _assert_same_runs(ref, fast.run_batch(cfg, seeds))
 
 
@@ -216,7 +216,7 @@ def test_bang_bang_and_stop_criterion_match_reference():
     cfg = _cfg("pendulum", policy={"c": 0.0}, stop={"successes": 1, "max_trials": 30},
                trial={"duration": 12.0, "success_time": 0.5})
     seeds = _seeds(3)
-    ref = loop.run_batch(cfg, seeds)
+    ref = loop.run_batch(cfg, seeds, backend="numpy")
     got = fast.run_batch(cfg, seeds)
     assert ref[0].reached and ref[0].trials_to_criterion is not None
     _assert_same_runs(ref, got)
@@ -225,7 +225,8 @@ def test_bang_bang_and_stop_criterion_match_reference():
 def test_progress_calls_match_reference():
     cfg = _cfg("pendulum", trial={"duration": 2.0}, stop={"max_trials": 4})
     calls: dict[str, list] = {"ref": [], "fast": []}
-    loop.run_batch(cfg, _seeds(1, 2), progress=lambda *a: calls["ref"].append(a))
+    loop.run_batch(cfg, _seeds(1, 2), progress=lambda *a: calls["ref"].append(a),
+                   backend="numpy")
     fast.run_batch(cfg, _seeds(1, 2), progress=lambda *a: calls["fast"].append(a))
     assert sorted(calls["ref"]) == sorted(calls["fast"])
     assert len(calls["fast"]) == 8

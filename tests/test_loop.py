@@ -1,6 +1,6 @@
 """The one trial loop: determinism, batch independence, Eq. 37, divergence, terminal rule."""
 
-import os
+import functools
 
 import numpy as np
 import pytest
@@ -8,7 +8,8 @@ import pytest
 from hjbrl.core import loop, ngnet
 from hjbrl.core.config import from_dict
 
-os.environ.setdefault("HJBRL_BACKEND", "numpy")  # these tests pin the numpy reference
+# these tests pin the numpy reference; tests/test_fast.py checks the fast path against it
+run_batch = functools.partial(loop.run_batch, backend="numpy")
 
 SHORT = {"trial": {"duration": 2.0}, "stop": {"max_trials": 3}}
 METHODS = [
@@ -45,23 +46,23 @@ def same(a: loop.RunResult, b: loop.RunResult) -> None:
 def test_batch_equals_single_runs_bit_for_bit(extra):
     cfg = cfg_of(extra)
     seeds = np.random.SeedSequence(7).spawn(3)
-    batch = loop.run_batch(cfg, seeds)
+    batch = run_batch(cfg, seeds)
     for s, r in zip(seeds, batch, strict=True):
-        same(loop.run_batch(cfg, [s])[0], r)
+        same(run_batch(cfg, [s])[0], r)
     assert all(len(r.trials["trial"]) == 3 for r in batch)
 
 
 def test_same_seed_same_output_and_different_seed_differs():
     cfg = cfg_of({})
-    a = loop.run_batch(cfg, [np.random.SeedSequence(3)])[0]
-    b = loop.run_batch(cfg, [np.random.SeedSequence(3)])[0]
-    c = loop.run_batch(cfg, [np.random.SeedSequence(4)])[0]
+    a = run_batch(cfg, [np.random.SeedSequence(3)])[0]
+    b = run_batch(cfg, [np.random.SeedSequence(3)])[0]
+    c = run_batch(cfg, [np.random.SeedSequence(4)])[0]
     same(a, b)
     assert a.params["value"].tobytes() != c.params["value"].tobytes()
 
 
 def test_trial_columns_are_consistent():
-    r = loop.run_batch(cfg_of({}), [np.random.SeedSequence(0)])[0]
+    r = run_batch(cfg_of({}), [np.random.SeedSequence(0)])[0]
     t = r.trials
     assert list(t["trial"]) == [1, 2, 3]
     np.testing.assert_allclose(t["duration"], t["steps"] * 0.02)
@@ -91,7 +92,7 @@ def test_failure_uses_terminal_boundary_value():
     """Over-rotation ends the trial; its return carries -1 for terminal_duration s."""
     cfg = cfg_of({"policy": {"method": "value-gradient", "c": 0.0},
                   "trial": {"x0": [0.0, 30.0], "duration": 5.0}})
-    r = loop.run_batch(cfg, [np.random.SeedSequence(0)])[0]
+    r = run_batch(cfg, [np.random.SeedSequence(0)])[0]
     assert r.trials["terminated"][0]
     assert r.trials["duration"][0] < 5.0
     # the failure adds -1 * 1 s to the return and V_term e^{-T/tau} to the discounted one
@@ -101,7 +102,7 @@ def test_failure_uses_terminal_boundary_value():
 
 def test_divergence_is_marked_and_stops_the_run():
     cfg = cfg_of({"value": {"rule": "symmetric", "eta": 1e6}})
-    r = loop.run_batch(cfg, [np.random.SeedSequence(1), np.random.SeedSequence(2)])
+    r = run_batch(cfg, [np.random.SeedSequence(1), np.random.SeedSequence(2)])
     assert all(x.diverged for x in r)
     assert all(len(x.trials["trial"]) == 1 for x in r)
 
@@ -110,13 +111,13 @@ def test_stops_at_criterion():
     # success_time 0: every trial with any time up counts, so the criterion comes quickly
     cfg = cfg_of({"trial": {"success_time": 0.0, "x0": [0.0, 0.0]},
                   "stop": {"successes": 2, "max_trials": 10}})
-    r = loop.run_batch(cfg, [np.random.SeedSequence(0)])[0]
+    r = run_batch(cfg, [np.random.SeedSequence(0)])[0]
     assert r.reached and r.trials_to_criterion == 2 and len(r.trials["trial"]) == 2
 
 
 def test_evaluate_and_rollout_greedy_from_upright():
     cfg = cfg_of({})
-    r = loop.run_batch(cfg, [np.random.SeedSequence(0)])[0]
+    r = run_batch(cfg, [np.random.SeedSequence(0)])[0]
     ev = loop.evaluate(cfg, r.params, np.array([[0.0, 0.0], [np.pi, 0.0]]))
     assert set(ev) == {"return", "discounted_return", "t_up", "success"}
     assert ev["t_up"].shape == (2,)
@@ -141,7 +142,7 @@ def test_frozen_and_boundary_terminal_rules_account_the_same_penalty():
     out = {}
     for mode in ("frozen", "boundary"):
         cfg = cfg_of({**base, "trial": {**base["trial"], "terminal": mode}})
-        out[mode] = loop.run_batch(cfg, [np.random.SeedSequence(0)])[0].trials
+        out[mode] = run_batch(cfg, [np.random.SeedSequence(0)])[0].trials
     f, b = out["frozen"], out["boundary"]
     assert f["terminated"][0] and b["terminated"][0]
     assert f["steps"][0] == b["steps"][0] and f["duration"][0] == b["duration"][0]
@@ -158,7 +159,7 @@ def test_frozen_terminal_period_pulls_the_failure_value_down():
     for mode in ("frozen", "boundary"):
         cfg = cfg_of({**base, "trial": {**base["trial"], "terminal": mode}})
         su = loop.setup(cfg)
-        r = loop.run_batch(cfg, [np.random.SeedSequence(0)])[0]
+        r = run_batch(cfg, [np.random.SeedSequence(0)])[0]
         ro = loop.rollout(cfg, r.params, np.array([0.0, 30.0]), duration=5.0)
         vals[mode] = ngnet.value(r.params["value"][None], ngnet.features(su.value_grid,
                                                                          ro["x"][-1:]))[0]

@@ -416,14 +416,53 @@ def _diverged(params: dict[str, np.ndarray]) -> np.ndarray:
     return bad
 
 
+BACKENDS = ("auto", "numpy", "fast")
+
+
+def backend_for(cfg: RunConfig, backend: str | None = None) -> str:
+    """Which implementation runs ``cfg``: ``fast`` (the compiled path of
+    :mod:`hjbrl.core.fast`, checked against this module) when numba is installed and the
+    configuration is one it supports, else ``numpy`` (this module). ``backend`` (or the
+    environment variable ``HJBRL_BACKEND``) forces one: ``numpy`` always works, ``fast``
+    raises if it cannot run ``cfg``."""
+    import os
+
+    choice = backend or os.environ.get("HJBRL_BACKEND") or "auto"
+    if choice not in BACKENDS:
+        raise ValueError(f"HJBRL_BACKEND: unknown backend {choice!r}; choose one of "
+                         f"{', '.join(BACKENDS)}")
+    if choice == "numpy":
+        return "numpy"
+    from . import fast
+
+    ok = fast.available() and fast.supports(cfg)
+    if choice == "fast" and not ok:
+        raise ValueError("HJBRL_BACKEND=fast: the fast path needs numba and supports "
+                         "value-gradient and actor-critic with the eligibility rule on the "
+                         "pendulum and the cart-pole")
+    return "fast" if ok else "numpy"
+
+
 def run_batch(cfg: RunConfig, seeds: Sequence[np.random.SeedSequence], *,
-              progress: Callable[[int, int, int], None] | None = None) -> list[RunResult]:
+              progress: Callable[[int, int, int], None] | None = None,
+              backend: str | None = None) -> list[RunResult]:
     """Learn ``len(seeds)`` independent runs of one configuration in lockstep.
 
     Each run goes trial after trial until ``stop.successes`` successful trials
     (t_up > ``trial.success_time``), ``stop.max_trials`` trials, or divergence.
     ``progress(run_index, trials_done, successes)`` is called after every trial.
+    The work goes to :func:`backend_for`'s choice; a run's results depend only on its
+    config, seed and backend, never on the batch.
     """
+    if backend_for(cfg, backend) == "fast":
+        from . import fast
+
+        return fast.run_batch(cfg, seeds, progress=progress)
+    return _run_batch_numpy(cfg, seeds, progress)
+
+
+def _run_batch_numpy(cfg: RunConfig, seeds: Sequence[np.random.SeedSequence],
+                     progress: Callable[[int, int, int], None] | None) -> list[RunResult]:
     su = setup(cfg)
     B = len(seeds)
     rngs = [np.random.default_rng(s) for s in seeds]
