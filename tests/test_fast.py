@@ -222,6 +222,17 @@ def test_bang_bang_and_stop_criterion_match_reference():
     _assert_same_runs(ref, got)
 
 
+@pytest.mark.parametrize("name", ["pendulum", "cartpole"])
+def test_divergence_matches_reference(name):
+    """A far too large learning rate: both stop the run at the same trial, diverged."""
+    cfg = _cfg(name, value={"eta": 1e4}, stop={"max_trials": 5})
+    ref, got = loop.run_batch(cfg, _seeds(1))[0], fast.run_batch(cfg, _seeds(1))[0]
+    assert ref.diverged and got.diverged
+    assert (ref.total_steps, len(ref.trials["trial"])) == (got.total_steps,
+                                                         len(got.trials["trial"]))
+    np.testing.assert_array_equal(ref.trials["steps"], got.trials["steps"])
+
+
 def test_progress_calls_match_reference():
     cfg = _cfg("pendulum", trial={"duration": 2.0}, stop={"max_trials": 4})
     calls: dict[str, list] = {"ref": [], "fast": []}
