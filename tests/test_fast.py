@@ -198,6 +198,12 @@ def _assert_same_runs(ref, got, w_rtol=1e-8, r_atol=1e-9):
     ("cartpole", "value-gradient", "exact", {"trial": {"terminal": "boundary"}}),
     ("cartpole", "value-gradient", "learned",
      {"task": {"name": "cartpole", "params": {"terminal_duration": 0.0}}}),
+    # other grids, widths and tolerance; the actor's grid differs from the value's
+    ("pendulum", "actor-critic", "exact",
+     {"networks": {"tol": 1e-3, "value": {"n": [11, 13], "width": 1.5},
+                   "actor": {"n": [9, 7], "width": 0.8}}}),
+    ("cartpole", "value-gradient", "learned",
+     {"networks": {"value": {"n": [5, 5, 11, 9]}, "model": {"n": [3, 3, 5, 3, 2]}}}),
     # a long frozen terminal period: the lazy trace is folded inside it
     ("cartpole", "actor-critic", "exact",
      {"task": {"name": "cartpole", "params": {"terminal_duration": 4.0}}}),
