@@ -409,6 +409,20 @@ def git_commit() -> dict[str, Any] | None:
         return None
 
 
+def _numba_version() -> str | None:
+    try:
+        import numba
+    except ImportError:
+        return None
+    return numba.__version__
+
+
+def _backend(cfg: Any) -> str:
+    from hjbrl.core import loop
+
+    return loop.backend_for(cfg)
+
+
 def manifest(spec: Any, *, argv: Sequence[str], started: str, workers: int, executor: str
              ) -> dict[str, Any]:
     """The provenance part of manifest.json (run statuses and end time are added later)."""
@@ -425,7 +439,8 @@ def manifest(spec: Any, *, argv: Sequence[str], started: str, workers: int, exec
         "root_seed": spec.root_seed,
         "command": list(argv),
         "versions": {"hjbrl": hjbrl.__version__, "numpy": np.__version__,
-                     "python": platform.python_version()},
+                     "numba": _numba_version(), "python": platform.python_version()},
+        "backends": {c.name: _backend(c.config) for c in spec.conditions},
         "platform": platform.platform(),
         "environment": {k: v for k, v in sorted(os.environ.items())
                         if k.startswith("HJBRL_")},
