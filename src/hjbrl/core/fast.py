@@ -16,7 +16,7 @@ the residual-gradient / td0 / symmetric rules) runs on the numpy reference.
 
 Each step follows ``loop._step`` in the same order:
 
-1. V(x) and dV/dx from the value network's local window at x(t) (Eq. 32);
+1. V(x) and dV/dx at x(t) (Eq. 32);
 2. the filtered noise n, its scale sigma (Sec. 5) and the action (Eq. 24/25/34 or 19/33);
 3. RK4 with u held, r = R(x) - S(u) (Eq. 21-23), failure, V(x(t + dt)) with the same
    weights;
@@ -28,12 +28,15 @@ After a failure under ``trial.terminal = "frozen"`` the trial goes on for the te
 duration with the state frozen and r = the terminal reward; in those steps only the value
 network learns (no policy, physics or noise is computed: they would not be used).
 
-Two things differ from the reference in *how*, not in *what*; see docs/DEVIATIONS.md
-("Speed"):
+What differs from the reference is *how*, not *what* (docs/DEVIATIONS.md, "Speed"):
 
 - The basis is evaluated on the same local window as the reference (``networks.tol``), but
   as a contraction of the window's weights with the one-dimensional factors rather than a
-  materialized outer product.
+  materialized outer product. V and dV/dx at x(t + dt) with the new weights are not read
+  again at the next step: they are the read at x(t + dt) plus the share of the step's
+  weight update, ``alpha D sum_k E_k b_k(x(t + dt))``.
+- The frozen terminal period runs as scalar recurrences (:func:`_frozen_period`): with x
+  fixed, V(x(t + dt)) = V(x(t)) and each step adds the same b(x) to the trace.
 - The eligibility trace is kept in a lazily scaled form, so that its decay and the dense
   update ``w += eta delta dt e`` cost nothing per step (the reference touches all K
   weights every step)::
@@ -222,6 +225,7 @@ def rk4(task, tp, x, u, dt, out, k1, k2, k3, k4, tmp):
 
 @_njit()
 def net_alloc(gi):
+    """Empty features F of a grid (see above)."""
     D = gi.shape[1]
     W = 1
     Lo = 1
@@ -450,7 +454,7 @@ def same_window(F1, F2):
 
 @_njit(fastmath=_FASTMATH)
 def trace_add_read_lazy(Wt, E, C, Ft, beta, F, grad, gradE, deriv):
-    """``trace_add(Wt, E, C, Ft, beta)`` then ``net_read_lazy(Wt, E, C, F, grad, gradE,
+    """``trace_add(Wt, E, Ft, beta, C beta)`` then ``net_read_lazy(Wt, E, C, F, grad, gradE,
     deriv, True)`` in one pass over the window, for two states with the same window
     (same_window(Ft, F)): the trace's b(x(t)) is added and V at x(t + dt) read row by row.
     """
