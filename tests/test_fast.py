@@ -232,7 +232,8 @@ def test_bang_bang_and_stop_criterion_match_reference():
 def test_divergence_matches_reference(name):
     """A far too large learning rate: both stop the run at the same trial, diverged."""
     cfg = _cfg(name, value={"eta": 1e4}, stop={"max_trials": 5})
-    ref, got = loop.run_batch(cfg, _seeds(1))[0], fast.run_batch(cfg, _seeds(1))[0]
+    ref = loop.run_batch(cfg, _seeds(1), backend="numpy")[0]
+    got = fast.run_batch(cfg, _seeds(1))[0]
     assert ref.diverged and got.diverged
     assert (ref.total_steps, len(ref.trials["trial"])) == (got.total_steps,
                                                          len(got.trials["trial"]))
