@@ -210,11 +210,11 @@ def validate(cfg: RunConfig) -> None:
     for key, val in (("value.tau", v.tau), ("value.kappa", v.kappa), ("value.eta", v.eta),
                      ("value.euler_dt", v.euler_dt), ("policy.tau_n", p.tau_n),
                      ("trial.dt", t.dt), ("trial.duration", t.duration),
-                     ("networks.tol", cfg.networks.tol),
                      ("advantage.n_actions", cfg.advantage.n_actions),
                      ("advantage.u_centres", cfg.advantage.u_centres)):
         _positive(key, val)
     for key, val in (("policy.c", p.c), ("policy.sigma0", p.sigma0),
+                     ("networks.tol", cfg.networks.tol),
                      ("policy.eta_actor", p.eta_actor), ("policy.eta_model", p.eta_model),
                      ("trial.success_time", t.success_time),
                      ("discrete.eta", cfg.discrete.eta),
