@@ -14,6 +14,7 @@ defaults:
 conditions:
   actor-critic:
     policy: {method: actor-critic}
+    stop: {max_trials: 6000}  # room to measure "about three times" slower
   vg-exact:
     policy: {method: value-gradient, gain: exact}
   vg-learned:
