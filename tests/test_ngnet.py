@@ -58,12 +58,13 @@ def test_grad_x_finite_difference(tol):
     w = rng.standard_normal((20, g.K))
     x = np.column_stack([rng.uniform(-2.5, 2.5, 20), rng.uniform(-3, 3, 20),
                          rng.uniform(-4, 4, 20)])
-    V, dV = ngnet.value_grad(w, ngnet.features(g, x))
+    _, dV = ngnet.value_grad(w, ngnet.features(g, x))
     h = 1e-6
     for d in range(3):
         e = np.zeros(3)
         e[d] = h
-        fd = (ngnet.value(w, ngnet.features(g, x + e)) - ngnet.value(w, ngnet.features(g, x - e))) / (2 * h)
+        fd = (ngnet.value(w, ngnet.features(g, x + e))
+              - ngnet.value(w, ngnet.features(g, x - e))) / (2 * h)
         np.testing.assert_allclose(dV[:, d], fd, rtol=1e-6, atol=1e-7)
 
 

@@ -293,7 +293,8 @@ def from_dict(d: dict[str, Any]) -> RunConfig:
         sub = dict(value or {})
         for k in list(sub):
             if k not in names:
-                raise ConfigError(f"{section}.{k}", f"unknown key; valid: {', '.join(sorted(names))}")
+                raise ConfigError(f"{section}.{k}",
+                                  f"unknown key; valid: {', '.join(sorted(names))}")
             if (section, k) in _TUPLE_FIELDS:
                 sub[k] = _tuple(sub[k])
             if section == "networks" and k in ("value", "actor", "model"):

@@ -125,10 +125,10 @@ def setup(cfg: RunConfig) -> Setup:
                              f"task state has {task.n}")
         boxes = (tuple(cfg.discrete.boxes), low, high, task.periodic)
     dt = cfg.trial.dt
-    steps = int(round(cfg.trial.duration / dt))
-    euler_m = int(round((cfg.value.euler_dt or dt) / dt))
+    steps = round(cfg.trial.duration / dt)
+    euler_m = round((cfg.value.euler_dt or dt) / dt)
     V_term = values.terminal_value(cfg.value.tau, task.terminal_reward, task.terminal_duration)
-    n_term = int(round(task.terminal_duration / dt))
+    n_term = round(task.terminal_duration / dt)
     return Setup(cfg, task, vgrid, agrid, mgrid, ugrid, actions, actions_basis, boxes, steps,
                  euler_m, V_term, n_term)
 
@@ -570,7 +570,7 @@ def rollout(cfg: RunConfig, params: dict[str, np.ndarray], x0: np.ndarray,
     Returns ``t`` (T+1,), ``x`` (T+1, n) and ``u`` (T, m); stops early on failure.
     """
     su = setup(cfg)
-    steps = int(round((duration or cfg.trial.duration) / cfg.trial.dt))
+    steps = round((duration or cfg.trial.duration) / cfg.trial.dt)
     bt = _frozen_batch(su, params, np.asarray(x0, dtype=float)[None])
     xs, us = [bt.x[0].copy()], []
     for _ in range(steps):

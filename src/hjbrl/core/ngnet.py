@@ -39,16 +39,16 @@ class Grid:
     window: tuple[int, ...]
 
     @property
-    def D(self) -> int:  # noqa: N802 - the paper's dimension count
+    def D(self) -> int:
         return len(self.n)
 
     @property
-    def K(self) -> int:  # noqa: N802
+    def K(self) -> int:
         """Number of basis functions."""
         return int(np.prod(self.n))
 
     @property
-    def L(self) -> int:  # noqa: N802
+    def L(self) -> int:
         """Number of basis functions in a local window."""
         return int(np.prod(self.window))
 
