@@ -26,7 +26,7 @@ claims:
   - id: negative-binary-better
     figure: Fig. 7B
     text: "However, a better performance was observed with the use of negative binary reward function."
-    test: {kind: worse, conditions: ["random-noise_reward=binary"], reference: ["random-noise_reward=negative-binary"]}
+    test: {kind: worse, conditions: ["random-noise_reward=binary", "fixed-nonoise_reward=binary"], reference: ["random-noise_reward=negative-binary", "fixed-nonoise_reward=negative-binary"]}
   - id: binary-fixed-never
     figure: Fig. 7B
     text: "The difference was more drastic with a fixed initial state x(0) = (pi, 0) and no noise, for which no success was achieved with the positive binary reward."
