@@ -46,3 +46,40 @@ def test_model_eq36_recovers_the_pendulum_input_gain():
     G = loop._learned_gain(su, np.repeat(w, len(xs), 0), xs)[:, 1, 0]
     rel = np.abs(G - 1.0)
     assert np.mean(rel < 0.1) >= 0.9, np.quantile(rel, [0.1, 0.5, 0.9])
+
+
+def test_advantage_update_eq27_learns_the_greedy_direction():
+    """Eq. 27 with a fixed, trained V and random actions: the advantage function's greedy
+    action agrees in sign with the value-gradient policy (Eq. 24) on most states."""
+    from hjbrl.core import policies, values
+
+    trained = loop.run_batch(from_dict({"stop": {"max_trials": 80}}),
+                             [np.random.SeedSequence(3)])[0]
+    cfg = from_dict({"policy": {"method": "advantage"}, "advantage": {"eta": 10.0,
+                                                                       "eta_norm": 10.0}})
+    su = loop.setup(cfg)
+    task, dt, a = su.task, cfg.trial.dt, cfg.advantage
+    wV = trained.params["value"][None]
+    W = np.zeros((1, su.value_grid.K, su.u_grid.K))
+    rng = np.random.default_rng(0)
+    for _ in range(40_000):
+        x = np.array([[rng.uniform(-np.pi, np.pi), rng.uniform(-6, 6)]])
+        u = rng.uniform(-5, 5, (1, 1))
+        fv = ngnet.features(su.value_grid, x, deriv=False)
+        x1 = rk4_step(task.f, x, u, dt)
+        r = task.reward(x, "cos") - policies.action_cost(u, cfg.policy.c, task.u_max)
+        delta = values.td_error_euler(r, ngnet.value(wV, ngnet.features(su.value_grid, x1)),
+                                      ngnet.value(wV, fv), dt, cfg.value.tau)
+        h = np.einsum("blj,bl->bj", ngnet.gather(W, fv), fv.b)
+        A_act = h @ su.actions_basis.T
+        best = policies.greedy_index(A_act, su.actions)
+        bu = ngnet.dense(su.u_grid, ngnet.features(su.u_grid, u, deriv=False))
+        coef = dt * policies.advantage_rate((h * bu).sum(1), A_act[0, best], delta, bu,
+                                            su.actions_basis[best], a.eta, a.eta_norm)
+        ngnet.scatter_add(W, fv, fv.b[:, :, None] * coef[:, None, :])
+    xs = np.column_stack([rng.uniform(-np.pi, np.pi, 500), rng.uniform(-6, 6, 500)])
+    f = ngnet.features(su.value_grid, xs)
+    _, dV = ngnet.value_grad(np.repeat(wV, 500, 0), f)
+    h = np.einsum("blj,bl->bj", ngnet.gather(np.repeat(W, 500, 0), f), f.b)
+    u_star = su.actions[policies.greedy_index(h @ su.actions_basis.T, su.actions), 0]
+    assert np.mean(np.sign(u_star) == np.sign(dV[:, 1])) > 0.75

@@ -97,3 +97,11 @@ def test_greedy_index_ties_go_to_smallest_action():
     A[1, 2] = 1.0
     A[2, [0, 9]] = 2.0  # tie between -5 and +4: +4 is smaller
     assert policies.greedy_index(A, actions).tolist() == [5, 2, 9]
+
+
+def test_advantage_rate_eq27_hand_numbers():
+    # target max A + delta = 0.5 + 0.25, A(x, u) = 0.5: step 1.0 * 0.25 on bu; constraint
+    # pushes A(x, u*) = max A = 0.5 down with 2.0 * 0.5 on bu*
+    rate = policies.advantage_rate(np.array([0.5]), np.array([0.5]), np.array([0.25]),
+                                   np.array([[1.0, 0.0]]), np.array([[0.0, 1.0]]), 1.0, 2.0)
+    np.testing.assert_allclose(rate, [[0.25, -1.0]])

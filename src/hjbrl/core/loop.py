@@ -354,8 +354,8 @@ def _step(su: Setup, bt: _Batch, learn: bool = True, explore: bool = True
             bu = ngnet.dense(su.u_grid, ngnet.features(su.u_grid, u, deriv=False))
             A_u = (h * bu).sum(1)
             A_max = A_act[rows, best]
-            coef = ((dt * a.eta * (A_max + delta - A_u))[:, None] * bu
-                    - (dt * a.eta_norm * A_max)[:, None] * bu_act[best]) * live[:, None]
+            coef = dt * policies.advantage_rate(A_u, A_max, delta, bu, bu_act[best], a.eta,
+                                                a.eta_norm) * live[:, None]
             ngnet.scatter_add(P["advantage"], fv, fv.b[:, :, None] * coef[:, None, :])
 
     bt.x = x1

@@ -103,3 +103,15 @@ def greedy_index(A_actions: np.ndarray, actions: np.ndarray) -> np.ndarray:
     tied = A_actions >= best
     size = np.abs(actions).sum(axis=1)
     return np.argmin(np.where(tied, size[None, :], np.inf), axis=1)
+
+
+def advantage_rate(A_u: np.ndarray, A_max: np.ndarray, delta: np.ndarray, bu: np.ndarray,
+                   bu_star: np.ndarray, eta: float, eta_norm: float) -> np.ndarray:
+    """Advantage updating, Eq. 27, as a rate on the action factors of A(x, u).
+
+    ``A(x, u) <- max_u A(x, u) + delta`` becomes the gradient step
+    ``eta (max A + delta - A(x, u)) dA/dw(x, u)``, and the constraint ``max_u A = 0`` the
+    step ``-eta_norm max A dA/dw(x, u*)``. ``bu`` (B, n_u) is the u-basis of the action
+    taken, ``bu_star`` that of the greedy action; the loop multiplies by the x-basis.
+    """
+    return (eta * (A_max + delta - A_u))[:, None] * bu - (eta_norm * A_max)[:, None] * bu_star
