@@ -104,6 +104,47 @@ def test_network_kernels_match_ngnet(n, periodic, tol):
         Vv, dVv = fast.net_read_1d(Wv, F, True)
         assert abs(Vv - Vv_ref[i]) <= 1e-12
         assert abs(dVv - dVv_ref[i, -1]) <= 1e-11
+        assert abs(fast.net_read(Wv, F, grad, True) - Vv_ref[i]) <= 1e-12
+        np.testing.assert_allclose(grad, dVv_ref[i], atol=1e-11)
+
+
+@pytest.mark.parametrize("n, periodic", [((15, 15), (True, False)), ((5, 4, 7, 6),
+                                                                    (False, False, True, False)),
+                                         ((9,), (False,))])
+def test_symmetric_rate_matches_values(n, periodic):
+    """w += dt coef [b / tau - (db/dx) x_dot] on the window (Eq. 12) equals
+    dt values.w_dot_symmetric (coef = eta delta) scattered into the weights."""
+    from hjbrl.core import values
+
+    D = len(n)
+    grid = ngnet.make_grid(n, (-1.0,) * D, (1.0,) * D, periodic, 1.2, 1e-6)
+    gi, gf, cen = fast._grid_arrays(grid)
+    F = fast.net_alloc(gi)
+    P, BOD = np.empty(F[3].shape[0]), np.empty(F[3].shape[0])
+    rng = np.random.default_rng(4)
+    for _ in range(20):
+        x, v = rng.uniform(-1.3, 1.3, D), rng.standard_normal(D)
+        w = rng.standard_normal(grid.K)
+        feats = ngnet.features(grid, x[None])
+        ref = w.copy()
+        rate = values.w_dot_symmetric(np.array([0.7]), feats.b, feats.db, v[None], 1.0, 0.9)
+        ngnet.scatter_add(ref[None], feats, rate)
+        fast.net_features(gi, gf, cen, x, F, True)
+        fast.net_outer_deriv(F, v, P, BOD)
+        fast.net_add_symmetric(w, F, 0.35, 2.0, 0.9, v[-1], BOD)
+        np.testing.assert_allclose(w, ref, rtol=0, atol=1e-14)
+
+
+def test_box_index_matches_ngnet():
+    boxes = ((30, 30), (-np.pi, -2.5 * np.pi), (np.pi, 2.5 * np.pi), (True, False))
+    rng = np.random.default_rng(5)
+    x = rng.uniform(-12, 12, (2000, 2))
+    x[:10] = [[np.pi, 0], [-np.pi, 0], [0, 2.5 * np.pi], [0, -2.5 * np.pi], [3 * np.pi, 1],
+              [0, 0], [1e-17, 0], [-1e-17, 0], [np.nan, 0], [0, np.nan]]
+    with np.errstate(invalid="ignore"):  # nan -> box 0 (the cast of nan, clipped)
+        ref = ngnet.box_index(*boxes, x)
+    args = (np.array(boxes[0]), np.array(boxes[1]), np.array(boxes[2]), np.array(boxes[3]))
+    assert [fast.box_index(*args, xi) for xi in x] == ref.tolist()
 
 
 def test_lazy_trace_equals_dense_trace():
@@ -217,6 +258,47 @@ def test_fast_path_matches_reference(task, method, gain, extra):
     _assert_same_runs(ref, fast.run_batch(cfg, seeds))
 
 
+@pytest.mark.parametrize("task, method, gain, value, extra", [
+    # Fig. 6: TD(0) (Eq. 15) and the residual gradient (Eq. 14) over Delta-t = M dt,
+    # the symmetric rule (Eq. 12), Eq. 17 with kappa = dt
+    ("pendulum", "value-gradient", "exact", {"rule": "td0"}, {}),
+    ("pendulum", "value-gradient", "exact", {"rule": "td0", "euler_dt": 0.1}, {}),
+    ("pendulum", "value-gradient", "exact", {"rule": "td0", "euler_dt": 1.0},
+     {"trial": {"terminal": "boundary"}}),
+    ("pendulum", "value-gradient", "exact", {"rule": "residual-gradient"}, {}),
+    ("pendulum", "value-gradient", "exact", {"rule": "residual-gradient", "euler_dt": 0.1}, {}),
+    ("pendulum", "value-gradient", "exact", {"rule": "residual-gradient", "euler_dt": 0.1},
+     {"trial": {"terminal": "boundary"}}),
+    ("pendulum", "value-gradient", "exact", {"rule": "residual-gradient", "euler_dt": 1.0}, {}),
+    ("pendulum", "value-gradient", "exact", {"rule": "symmetric"}, {}),  # seed 12 diverges
+    ("pendulum", "value-gradient", "exact", {"rule": "symmetric", "eta": 0.5},
+     {"trial": {"terminal": "boundary"}}),  # five failures, Eq. 15 at each
+    ("pendulum", "value-gradient", "exact", {"kappa": 0.02}, {}),
+    # the other policies and the cart-pole run through the same kernel
+    ("pendulum", "value-gradient", "learned", {"rule": "residual-gradient", "euler_dt": 0.1},
+     {}),
+    ("pendulum", "actor-critic", "exact", {"rule": "symmetric"}, {}),
+    ("pendulum", "actor-critic", "exact", {"kappa": 0.02}, {}),
+    ("cartpole", "value-gradient", "exact", {"rule": "symmetric"}, {}),
+    ("cartpole", "value-gradient", "learned", {"rule": "td0", "euler_dt": 0.06}, {}),
+    ("cartpole", "actor-critic", "exact", {"rule": "residual-gradient"}, {}),
+    # the discrete actor-critic (Fig. 4A, 5): both terminal rules, other boxes and reward
+    ("pendulum", "discrete-ac", "exact", {}, {}),
+    ("pendulum", "discrete-ac", "exact", {}, {"trial": {"terminal": "boundary"}}),
+    ("pendulum", "discrete-ac", "exact", {},
+     {"discrete": {"boxes": [15, 20]}, "task": {"name": "pendulum", "reward": "binary"}}),
+    ("cartpole", "discrete-ac", "exact", {}, {"discrete": {"boxes": [3, 3, 6, 3]}}),
+])
+def test_fast_path_matches_reference_other_rules(task, method, gain, value, extra):
+    d = config.paper_defaults(task)
+    cfg = _cfg(task, method, gain, stop={"max_trials": 3 if task == "pendulum" else 6},
+               value={**d.get("value", {}), **value}, **extra)
+    assert fast.supports(cfg)
+    seeds = _seeds(11, 12)
+    ref = loop.run_batch(cfg, seeds, backend="numpy")
+    _assert_same_runs(ref, fast.run_batch(cfg, seeds))
+
+
 def test_bang_bang_and_stop_criterion_match_reference():
     """c = 0 (Eq. 25) and a run that reaches its criterion (here: 1 success)."""
     cfg = _cfg("pendulum", policy={"c": 0.0}, stop={"successes": 1, "max_trials": 30},
@@ -228,10 +310,15 @@ def test_bang_bang_and_stop_criterion_match_reference():
     _assert_same_runs(ref, got)
 
 
-@pytest.mark.parametrize("name", ["pendulum", "cartpole"])
-def test_divergence_matches_reference(name):
+@pytest.mark.parametrize("name, method, extra", [
+    ("pendulum", "value-gradient", {}), ("cartpole", "value-gradient", {}),
+    ("pendulum", "value-gradient", {"rule": "residual-gradient", "euler_dt": 0.1}),
+    ("pendulum", "discrete-ac", {})])
+def test_divergence_matches_reference(name, method, extra):
     """A far too large learning rate: both stop the run at the same trial, diverged."""
-    cfg = _cfg(name, value={"eta": 1e4}, stop={"max_trials": 5})
+    sections = ({"discrete": {"eta": 1e4}} if method == "discrete-ac"
+                else {"value": {"eta": 1e4, **extra}})
+    cfg = _cfg(name, method, stop={"max_trials": 5}, **sections)
     ref = loop.run_batch(cfg, _seeds(1), backend="numpy")[0]
     got = fast.run_batch(cfg, _seeds(1))[0]
     assert ref.diverged and got.diverged
@@ -250,8 +337,13 @@ def test_progress_calls_match_reference():
     assert len(calls["fast"]) == 8
 
 
-def test_same_bits_in_any_batch_grouping():
-    cfg = _cfg("pendulum", "actor-critic", trial={"duration": 3.0}, stop={"max_trials": 3})
+@pytest.mark.parametrize("method, value", [("actor-critic", {}),
+                                           ("value-gradient", {"rule": "td0", "euler_dt": 0.1}),
+                                           ("value-gradient", {"rule": "symmetric"}),
+                                           ("discrete-ac", {})])
+def test_same_bits_in_any_batch_grouping(method, value):
+    cfg = _cfg("pendulum", method, trial={"duration": 3.0}, stop={"max_trials": 3},
+               value=value)
     seeds = _seeds(5, 6, 7)
     together = fast.run_batch(cfg, seeds)
     alone = [fast.run_batch(cfg, [s])[0] for s in seeds]
@@ -291,10 +383,17 @@ def test_supports():
     assert fast.supports(_cfg("pendulum"))
     assert fast.supports(_cfg("cartpole", "actor-critic"))
     assert fast.supports(_cfg("cartpole", gain="learned"))
-    assert not fast.supports(_cfg("pendulum", "discrete-ac"))
+    assert fast.supports(_cfg("pendulum", "discrete-ac"))
+    for value in ({"rule": "td0"}, {"rule": "residual-gradient", "euler_dt": 0.5},
+                  {"rule": "symmetric"}, {"kappa": 0.02}):  # kappa = dt
+        assert fast.supports(config.from_dict({"value": value}))
     assert not fast.supports(_cfg("pendulum", "advantage"))
     assert not fast.supports(config.from_dict({"task": {"name": "linear"}}))
-    assert not fast.supports(config.from_dict({"value": {"rule": "td0"}}))
-    assert not fast.supports(config.from_dict({"value": {"kappa": 0.02}}))  # kappa = dt
+    assert not fast.supports(config.from_dict({"value": {"kappa": 0.015}}))  # kappa < dt
+    assert not fast.supports(_cfg("pendulum", "actor-critic",  # the actor in the first Delta-t
+                                  value={"rule": "td0", "euler_dt": 0.1}))
+    assert fast.supports(_cfg("pendulum", "actor-critic", value={"rule": "td0"}))
     with pytest.raises(ValueError, match="does not support"):
-        fast.run_batch(config.from_dict({"value": {"rule": "symmetric"}}), _seeds(0))
+        fast.run_batch(_cfg("pendulum", "advantage"), _seeds(0))
+    with pytest.raises(ValueError, match="HJBRL_BACKEND=fast"):
+        loop.backend_for(_cfg("pendulum", "advantage"), "fast")

@@ -1,40 +1,63 @@
 """Compiled fast path of the trial loop (numba, the optional extra ``hjbrl[fast]``).
 
 :func:`run_batch` gives the results of :func:`hjbrl.core.loop.run_batch` for the
-configurations the paper uses most, up to round-off: one compiled kernel advances one run
-through one whole trial (:func:`_trial`); Python draws the trial's random numbers from the
-run's generator exactly as the reference does (``loop._start_trial``) and keeps the trial
-records. Runs are learned one after the other, so a run's results are the same bits in
-any batch size and grouping.
+configurations the paper uses, up to round-off: one compiled kernel advances one run
+through one whole trial; Python draws the trial's random numbers from the run's generator
+exactly as the reference does (``loop._start_trial``) and keeps the trial records. Runs are
+learned one after the other, so a run's results are the same bits in any batch size and
+grouping.
 
-Supported (:func:`supports`): tasks ``pendulum`` and ``cartpole`` (any physical parameters
-and rewards), methods ``value-gradient`` (exact gain Eq. 24/34, or the learned gain model
-Eq. 35-37; ``c = 0`` is the bang-bang policy Eq. 25) and ``actor-critic`` (Eq. 19-20, 33),
-the value rule ``eligibility`` (Eq. 17) with ``kappa > dt``, any grids, widths and
-``networks.tol``. Everything else (the ``linear`` task, ``discrete-ac``, ``advantage``,
-the residual-gradient / td0 / symmetric rules) runs on the numpy reference.
+Supported (:func:`supports`, :data:`SUPPORTED`): tasks ``pendulum`` and ``cartpole`` (any
+physical parameters and rewards), any grids, widths and ``networks.tol``, and
 
-Each step follows ``loop._step`` in the same order:
+- methods ``value-gradient`` (exact gain Eq. 24/34, or the learned gain model Eq. 35-37;
+  ``c = 0`` is the bang-bang policy Eq. 25) and ``actor-critic`` (Eq. 19-20, 33) with the
+  value rule ``eligibility`` (Eq. 17) and ``kappa > dt``: :func:`_trial`, with a lazily
+  scaled trace;
+- the same methods with ``td0`` (Eq. 15) or ``residual-gradient`` (Eq. 14), each with
+  ``value.euler_dt`` = M dt, M >= 1 (actor-critic: M = 1 only, see :func:`_setup`), with
+  ``symmetric`` (Eq. 12), or with ``eligibility`` and ``kappa = dt``, whose trace is
+  dt b(x(t)) after every step: :func:`_trial_plain`;
+- ``discrete-ac``, the boxes actor-critic of Barto et al. (1983): :func:`_trial_discrete`.
+
+Everything else (the ``linear`` task, ``advantage``, kappa < dt) runs on the numpy
+reference.
+
+Each step of the continuous methods follows ``loop._step`` in the same order:
 
 1. V(x) and dV/dx at x(t) (Eq. 32);
-2. the filtered noise n, its scale sigma (Sec. 5) and the action (Eq. 24/25/34 or 19/33);
+2. the filtered noise n, its scale sigma (Sec. 5) and the action (Eq. 24/25/34 or 19/33;
+   :func:`_act`);
 3. RK4 with u held, r = R(x) - S(u) (Eq. 21-23), failure, V(x(t + dt)) with the same
    weights;
-4. the TD error, Eq. 13 with Delta-t = dt (at a failure under ``trial.terminal =
-   "boundary"`` with the terminal value), the trace and value update (Eq. 17), then the
-   actor (Eq. 20) or model (Eq. 36) update.
+4. the TD error, Eq. 13 over Delta-t (at a failure under ``trial.terminal =
+   "boundary"`` with the terminal value) or Eq. 10 (symmetric rule), the value update of
+   the rule, then the actor (Eq. 20) or model (Eq. 36) update (:func:`_learn_policy`).
 
 After a failure under ``trial.terminal = "frozen"`` the trial goes on for the terminal
 duration with the state frozen and r = the terminal reward; in those steps only the value
 network learns (no policy, physics or noise is computed: they would not be used).
 
-What differs from the reference is *how*, not *what* (docs/DEVIATIONS.md, "Speed"):
+What differs from the reference is *how*, not *what* (docs/DEVIATIONS.md, "Speed"). In all
+continuous kernels the basis is evaluated on the same local window as the reference
+(``networks.tol``), but as a contraction of the window's weights with the one-dimensional
+factors rather than a materialized outer product, and only the window is touched.
 
-- The basis is evaluated on the same local window as the reference (``networks.tol``), but
-  as a contraction of the window's weights with the one-dimensional factors rather than a
-  materialized outer product. V and dV/dx at x(t + dt) with the new weights are not read
-  again at the next step: they are the read at x(t + dt) plus the share of the step's
-  weight update, ``alpha D sum_k E_k b_k(x(t + dt))``.
+:func:`_trial_plain` (no trace) is otherwise the reference's step: V and dV/dx are read
+afresh at every step, TD(0) and the residual gradient read V(x(t + dt - Delta-t)) from a
+ring buffer of the past states (``loop._Batch.hist``), and each rule's rate is added on
+its window(s); Eq. 12's d/dw (dV/dx) x_dot is formed from the factors
+(:func:`net_outer_deriv`, :func:`net_add_symmetric`).
+
+:func:`_trial_discrete` keeps dense tables, as the reference; since both traces are zero at
+a trial's start, their decay and the table updates run over the boxes visited so far in the
+trial, with the reference's arithmetic for each box.
+
+In :func:`_trial` (the eligibility trace, kappa > dt):
+
+- V and dV/dx at x(t + dt) with the new weights are not read again at the next step: they
+  are the read at x(t + dt) plus the share of the step's weight update,
+  ``alpha D sum_k E_k b_k(x(t + dt))``.
 - The frozen terminal period runs as scalar recurrences (:func:`_frozen_period`): with x
   fixed, V(x(t + dt)) = V(x(t)) and each step adds the same b(x) to the trace.
 - The eligibility trace is kept in a lazily scaled form, so that its decay and the dense
@@ -74,6 +97,9 @@ FOLD_BELOW = 1e-3  # fold the lazy trace when its scale D would drop below this
 
 TASK_CODES = {"pendulum": 0, "cartpole": 1}
 METHOD_CODES = {"value-gradient": 0, "actor-critic": 1}
+R_ELIGIBILITY, R_TD0, R_RESIDUAL, R_SYMMETRIC = range(4)
+RULE_CODES = {"eligibility": R_ELIGIBILITY, "td0": R_TD0, "residual-gradient": R_RESIDUAL,
+              "symmetric": R_SYMMETRIC}
 REWARD_CODES = {("pendulum", "cos"): 0, ("pendulum", "binary"): 1,
                 ("pendulum", "negative-binary"): 2, ("cartpole", "cos"): 0}
 
@@ -405,6 +431,86 @@ def net_read_lazy(Wt, E, C, F, grad, gradE, deriv, withE):
 
 
 @_njit(fastmath=_FASTMATH)
+def net_read(w, F, grad, deriv):
+    """V(x) = sum_k w_k b_k(x) (Eq. 32) for plain weights ``w`` (K,) and, if ``deriv``,
+    dV/dx = sum_k w_k db_k/dx into ``grad`` (D,): net_read_lazy without the trace."""
+    IDX, B1, DB1, OFF, BO, G, _, WIN = F
+    last = IDX.shape[0] - 1
+    wl = WIN[last]
+    b, db = B1[last], DB1[last]
+    cont = _contiguous(F)
+    g_last = 0.0
+    for o in range(OFF.shape[0]):
+        s0 = s1 = 0.0
+        if cont:
+            base = OFF[o] + IDX[last, 0]
+            wr = w[base:base + wl]
+            if deriv:
+                for j in range(wl):
+                    s0 += wr[j] * b[j]
+                    s1 += wr[j] * db[j]
+            else:
+                for j in range(wl):
+                    s0 += wr[j] * b[j]
+        else:
+            for j in range(wl):
+                wk = w[OFF[o] + IDX[last, j]]
+                s0 += wk * b[j]
+                s1 += wk * db[j]
+        G[0, o] = s0
+        g_last += BO[o] * s1
+    V = _contract_outer(F, G, grad, deriv)
+    if deriv:
+        grad[last] = g_last
+    return V
+
+
+@_njit()
+def net_outer_deriv(F, v, P, out):
+    """The derivative along ``v`` (D,) of the outer factor products BO (Lo,) of the features
+    F: out[o] = sum_{d < D-1} v_d d BO[o] / dx_d, expanded dimension by dimension in place as
+    BO is (net_features; ``P`` (Lo,) is scratch for the partial products)."""
+    IDX, B1, DB1 = F[0], F[1], F[2]
+    WIN = F[7]
+    P[0] = 1.0
+    out[0] = 0.0
+    size = 1
+    for d in range(IDX.shape[0] - 1):
+        w = WIN[d]
+        for o in range(size - 1, -1, -1):
+            p, q = P[o], out[o]
+            for j in range(w - 1, -1, -1):
+                out[o * w + j] = q * B1[d, j] + p * v[d] * DB1[d, j]
+                P[o * w + j] = p * B1[d, j]
+        size *= w
+
+
+@_njit(fastmath=_FASTMATH)
+def net_add_symmetric(w, F, coef, dt, tau, v_last, BOD):
+    """w_k += dt coef [b_k(x) / tau - sum_d v_d db_k/dx_d] on the window: the Euler step of
+    the rate of Eq. 12 with x_dot = v and coef = eta delta (values.w_dot_symmetric, in its
+    order: coef times the bracket, then dt). ``BOD`` is net_outer_deriv(F, v) and ``v_last``
+    the last component of v: b_k = BO[o] b_j, and its derivative along v is
+    BOD[o] b_j + BO[o] v_last db_j."""
+    IDX, B1, DB1, OFF, BO, _, _, WIN = F
+    last = IDX.shape[0] - 1
+    wl = WIN[last]
+    b, db = B1[last], DB1[last]
+    cont = _contiguous(F)
+    for o in range(OFF.shape[0]):
+        cb = BO[o] / tau - BOD[o]
+        cd = BO[o] * v_last
+        if cont:
+            base = OFF[o] + IDX[last, 0]
+            wr = w[base:base + wl]
+            for j in range(wl):
+                wr[j] += dt * (coef * (cb * b[j] - cd * db[j]))
+        else:
+            for j in range(wl):
+                w[OFF[o] + IDX[last, j]] += dt * (coef * (cb * b[j] - cd * db[j]))
+
+
+@_njit(fastmath=_FASTMATH)
 def trace_add(Wt, E, F, beta, gamma):
     """E += beta b(x), W -= gamma b(x) on the window. With gamma = C beta (beta = dt / D)
     this is the lazy trace's part of Eq. 17: it adds dt b(x) to the trace e = D E and
@@ -630,6 +736,80 @@ def _sigmoid(z):
 
 
 @_njit()
+def _act(task, tp, vg, learned, sc, u_max, a_n, s_n, x, V, dVdx, nz, N, u, gain, z, fm, mw,
+         mgi, mgf, mcen, fa, aw, agi, agf, acen):
+    """Step 2 of loop._step, into ``u``: the filtered noise n <- a n + sqrt(1 - a^2) N, its
+    scale sigma (Sec. 5) and the action of the value-gradient policy (``vg``: Eq. 24/34,
+    bang-bang Eq. 25 at c = 0; the exact gain, or the learned one of Eq. 37 if ``learned``)
+    or of the actor (Eq. 19/33; fills the actor's features ``fa``, used by its update)."""
+    n, m = x.shape[0], u.shape[0]
+    c = sc[S_C]
+    YES, NO = m >= 0, m < 0  # run-time flags: a literal would compile another variant
+    for j in range(m):
+        nz[j] = a_n * nz[j] + s_n * N[j]
+    y = (sc[S_V1] - V) / (sc[S_V1] - sc[S_V0])
+    if y < 0.0:
+        y = 0.0
+    elif y > 1.0:
+        y = 1.0
+    sigma = sc[S_SIGMA0] * y
+    if vg:
+        if learned:  # Eq. 37: df/du ~ sum_k w^M_k db_k(x, u)/du at u = 0 (one action)
+            z[:n] = x
+            z[n:] = 0.0
+            net_features(mgi, mgf, mcen, z, fm, YES)
+            for i in range(n):
+                gain[i, 0] = net_read_1d(mw[i], fm, YES)[1]
+        else:
+            task_gain(task, tp, x, gain)
+        for j in range(m):
+            drive = 0.0
+            for i in range(n):
+                drive += gain[i, j] * dVdx[i]
+            if c == 0.0:  # bang-bang, Eq. 25
+                u[j] = u_max[j] * np.sign(drive)
+            else:  # Eq. 24 / 34
+                u[j] = u_max[j] * _sigmoid(drive / c + sigma * nz[j])
+    else:  # actor, Eq. 19 / 33
+        net_features(agi, agf, acen, x, fa, NO)
+        for j in range(m):
+            u[j] = u_max[j] * _sigmoid(net_read_1d(aw[j], fa, NO)[0] + sigma * nz[j])
+
+
+@_njit()
+def _reward(task, reward, c, u_max, x, u):
+    """r = R(x) - S(u) (Eq. 21), S(u) = -c (4 u_max / pi^2) log cos(pi u / (2 u_max)) of
+    Eq. 23 for each action (policies.action_cost)."""
+    r = task_reward(task, reward, x)
+    if c != 0.0:
+        for j in range(u.shape[0]):
+            r -= -c * (4.0 * u_max[j] / np.pi**2) * np.log(
+                np.cos(0.5 * np.pi * u[j] / u_max[j]))
+    return r
+
+
+@_njit()
+def _learn_policy(vg, learned, sc, delta, nz, fa, aw, x, x1, u, z, fm, fhat, mw, mgi, mgf,
+                  mcen):
+    """The end of step 4 of loop._step, on a real transition x -> x1 under u: the actor
+    (Eq. 20, on the features ``fa`` of x) or the gain model (Eq. 36) learns."""
+    dt = sc[S_DT]
+    n, m = x.shape[0], u.shape[0]
+    NO = m < 0  # a run-time flag: a literal would compile another variant
+    if not vg:  # Eq. 20: w^A += dt eta^A delta n b(x)
+        for j in range(m):
+            net_add_1d(aw[j], fa, dt * (sc[S_ETA_A] * delta) * nz[j])
+    elif learned:  # Eq. 36: w^M += dt eta^M (x_dot - f_hat(x, u)) b(x, u)
+        z[:n] = x
+        z[n:] = u
+        net_features(mgi, mgf, mcen, z, fm, NO)
+        for i in range(n):
+            fhat[i] = net_read_1d(mw[i], fm, NO)[0]
+        for i in range(n):
+            net_add_1d(mw[i], fm, (dt * sc[S_ETA_M]) * ((x1[i] - x[i]) / dt - fhat[i]))
+
+
+@_njit()
 def _trial(task, tp, reward, method, learned, sc, u_max, x0, n0, noise,
            vw, ve, vgi, vgf, vcen, aw, agi, agf, acen, mw, mgi, mgf, mcen):
     """Learn one trial of one run from x(0) = x0, n(0) = n0 with the white noise ``noise``
@@ -685,43 +865,12 @@ def _trial(task, tp, reward, method, learned, sc, u_max, x0, n0, noise,
         #    previous step's read at x(t) and its weight update (below).
 
         # 2. exploration (Sec. 5) and the policy
-        for j in range(m):
-            nz[j] = a_n * nz[j] + s_n * noise[k, j]
-        y = (sc[S_V1] - V) / (sc[S_V1] - sc[S_V0])
-        if y < 0.0:
-            y = 0.0
-        elif y > 1.0:
-            y = 1.0
-        sigma = sc[S_SIGMA0] * y
-        if vg:
-            if learned:  # Eq. 37: df/du ~ sum_k w^M_k db_k(x, u)/du at u = 0 (one action)
-                z[:n] = x
-                z[n:] = 0.0
-                net_features(mgi, mgf, mcen, z, fm, YES)
-                for i in range(n):
-                    gain[i, 0] = net_read_1d(mw[i], fm, YES)[1]
-            else:
-                task_gain(task, tp, x, gain)
-            for j in range(m):
-                drive = 0.0
-                for i in range(n):
-                    drive += gain[i, j] * dVdx[i]
-                if c == 0.0:  # bang-bang, Eq. 25
-                    u[j] = u_max[j] * np.sign(drive)
-                else:  # Eq. 24 / 34
-                    u[j] = u_max[j] * _sigmoid(drive / c + sigma * nz[j])
-        else:  # actor, Eq. 19 / 33
-            net_features(agi, agf, acen, x, fa, NO)
-            for j in range(m):
-                u[j] = u_max[j] * _sigmoid(net_read_1d(aw[j], fa, NO)[0] + sigma * nz[j])
+        _act(task, tp, vg, learned, sc, u_max, a_n, s_n, x, V, dVdx, nz, noise[k], u, gain,
+             z, fm, mw, mgi, mgf, mcen, fa, aw, agi, agf, acen)
 
         # 3. physics and reward r = R(x) - S(u) (Eq. 21-23)
         rk4(task, tp, x, u, dt, x1, k1, k2, k3, k4, tmp)
-        r = task_reward(task, reward, x)
-        if c != 0.0:
-            for j in range(m):
-                r -= -c * (4.0 * u_max[j] / np.pi**2) * np.log(
-                    np.cos(0.5 * np.pi * u[j] / u_max[j]))
+        r = _reward(task, reward, c, u_max, x, u)
         failed = task_failed(task, tp, x1)
         net_features(vgi, vgf, vcen, x1, fv1, deriv)
         # The trace of Eq. 17, lazily: e <- lam e is D <- lam D (folded first if D would
@@ -751,17 +900,8 @@ def _trial(task, tp, reward, method, learned, sc, u_max, x0, n0, noise,
         if deriv:
             for i in range(dVdx.shape[0]):
                 dVdx[i] += step_w * dVEdx[i]
-        if not vg:  # Eq. 20: w^A += dt eta^A delta n b(x)
-            for j in range(m):
-                net_add_1d(aw[j], fa, dt * (sc[S_ETA_A] * delta) * nz[j])
-        elif learned:  # Eq. 36: w^M += dt eta^M (x_dot - f_hat(x, u)) b(x, u)
-            z[:n] = x
-            z[n:] = u
-            net_features(mgi, mgf, mcen, z, fm, NO)
-            for i in range(n):
-                fhat[i] = net_read_1d(mw[i], fm, NO)[0]
-            for i in range(n):
-                net_add_1d(mw[i], fm, (dt * sc[S_ETA_M]) * ((x1[i] - x[i]) / dt - fhat[i]))
+        _learn_policy(vg, learned, sc, delta, nz, fa, aw, x, x1, u, z, fm, fhat, mw, mgi, mgf,
+                      mcen)
 
         # bookkeeping (loop.run_batch)
         t_start = k * dt
@@ -792,6 +932,282 @@ def _trial(task, tp, reward, method, learned, sc, u_max, x0, n0, noise,
     return phys, t_up, ret, disc, phys * dt, terminated, bad, diverged
 
 
+@_njit()
+def _trial_plain(task, tp, reward, method, learned, rule, M, sc, u_max, x0, n0, noise,
+                 vw, vgi, vgf, vcen, aw, agi, agf, acen, mw, mgi, mgf, mcen):
+    """One trial as :func:`_trial` (its arguments, with the rule code and M = euler_dt / dt
+    after ``learned`` and without the trace's scratch; its returns) for the value rules
+    without a trace (``rule``, RULE_CODES): TD(0) (Eq. 15) and the
+    residual gradient (Eq. 14) with the backward-Euler TD error over Delta-t = M dt
+    (Eq. 13), the symmetric rule (Eq. 12 with the TD error of Eq. 10), and Eq. 17 with
+    kappa = dt, whose trace is e = dt b(x(t)) after every step.
+
+    Each rule adds its rate on one or two local windows, so the weights are plain and V and
+    dV/dx are read afresh at every step, as loop._step does. The frozen terminal period
+    runs through the same steps with x(t + dt) = x(t), r = the terminal reward, no policy
+    and no physics.
+    """
+    dt, tau, eta = sc[S_DT], sc[S_TAU], sc[S_ETA]
+    n, m = x0.shape[0], n0.shape[0]
+    D = vgi.shape[1]
+    steps = noise.shape[0]
+    vg = method == 0
+    symmetric = rule == R_SYMMETRIC
+    deriv = vg or symmetric  # dV/dx: the value-gradient policy and Eq. 10/12
+    a_n = np.exp(-dt / sc[S_TAU_N])  # noise filter tau_n n_dot = -n + N, exactly discretized
+    s_n = np.sqrt(1.0 - a_n * a_n)
+    c = sc[S_C]
+    r_term, n_term = sc[S_TERM_R], int(sc[S_N_TERM])
+    boundary = sc[S_BOUNDARY] != 0.0  # the boundary value of Eq. 13 at a failure
+    ends_at_failure = boundary or n_term == 0  # else: the frozen terminal period
+    Dt = M * dt  # the Delta-t of Eq. 13-15
+    NO = steps < 0  # a run-time flag: a literal would compile another variant
+
+    # state of the trial
+    x = x0.copy()
+    x1 = np.empty(n)
+    nz = n0.copy()
+    u = np.zeros(m)
+    k1, k2, k3, k4, tmp = np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+    x_dot = np.zeros(n)
+    dVdx, scratch = np.empty(D), np.empty(D)
+    gain = np.empty((n, m))
+    # ring buffer of the past states (loop._Batch.hist): slot j holds the latest x(i dt)
+    # with i = j mod M, so x(t + dt - Delta-t) is read from slot (k + 1) mod M at step k
+    hist = np.zeros((M, n))
+    hist[0] = x0
+    # value network: features at x(t), x(t + dt), x(t + dt - Delta-t); Eq. 12's scratch
+    fv, fv1, fp = net_alloc(vgi), net_alloc(vgi), net_alloc(vgi)
+    P, BOD = np.empty(fv[3].shape[0]), np.empty(fv[3].shape[0])
+    # actor / model networks
+    fa = net_alloc(agi)
+    fm = net_alloc(mgi)
+    z = np.empty(mgi.shape[1])
+    fhat = np.empty(n)
+
+    net_features(vgi, vgf, vcen, x, fv, deriv)
+    k = 0  # steps of the trial, the terminal period included
+    fail_k = 0  # physics steps up to the failure
+    term = 0  # steps left in the frozen terminal period (live while 0)
+    t_up = ret = disc = 0.0
+    bad = False
+    while True:
+        live = term == 0
+        # 1. V and dV/dx at x(t) with the weights w(t) (Eq. 32)
+        V = net_read(vw, fv, dVdx, deriv)
+        if live:
+            # 2. exploration (Sec. 5) and the policy
+            _act(task, tp, vg, learned, sc, u_max, a_n, s_n, x, V, dVdx, nz, noise[k], u,
+                 gain, z, fm, mw, mgi, mgf, mcen, fa, aw, agi, agf, acen)
+            # 3. physics and reward r = R(x) - S(u) (Eq. 21-23); V(x(t + dt)) with w(t)
+            rk4(task, tp, x, u, dt, x1, k1, k2, k3, k4, tmp)  # k1 = f(x, u)
+            r = _reward(task, reward, c, u_max, x, u)
+            failed = task_failed(task, tp, x1)
+            net_features(vgi, vgf, vcen, x1, fv1, deriv)
+            V1 = net_read(vw, fv1, scratch, NO)
+            f_now = fv1
+            x_dot[:] = k1
+        else:  # the frozen terminal period: x(t + dt) = x(t), x_dot = 0
+            x1[:] = x
+            r = r_term
+            failed = False
+            V1 = V
+            f_now = fv
+            x_dot[:] = 0.0
+        at_boundary = failed and boundary
+
+        # 4. TD error, Eq. 13 over Delta-t, against V(x(t + dt - Delta-t)) with w(t); at a
+        #    failure under the boundary rule V(t + dt) is the value of the terminal period.
+        #    No update in the first Delta-t of a trial (loop: ``valid``).
+        if M == 1:
+            V_prev, f_prev, valid = V, fv, True
+        else:
+            slot = (k + 1) % M
+            net_features(vgi, vgf, vcen, hist[slot], fp, NO)
+            V_prev, f_prev, valid = net_read(vw, fp, scratch, NO), fp, k + 1 >= M
+            hist[slot] = x1
+        V_now = sc[S_V_TERM] if at_boundary else V1
+        delta = r + ((1.0 - Dt / tau) * V_now - V_prev) / Dt
+        if symmetric and not at_boundary:  # Eq. 10: delta = r - V / tau + dV/dx f(x, u)
+            V_dot = 0.0
+            for i in range(D):
+                V_dot += dVdx[i] * x_dot[i]
+            delta = r - V / tau + V_dot
+
+        # The value update, an Euler step w <- w + dt w_dot of the rule's rate. The scalar
+        # factors are formed in the reference's order (eta delta first), so that a diverging
+        # run overflows at the same step (the basis values are <= 1).
+        if rule == R_ELIGIBILITY:  # Eq. 17 with kappa = dt: w += dt eta delta (dt b(x(t)))
+            net_add_1d(vw, fv, (dt * eta * delta) * dt)
+        elif rule == R_TD0:  # Eq. 15: w_dot = eta delta b(x(t + dt - Delta-t))
+            if valid:
+                net_add_1d(vw, f_prev, dt * (eta * delta))
+        elif rule == R_RESIDUAL:  # Eq. 14: eta delta [-(1 - Dt/tau) b(x(t + dt)) + b(x_prev)]
+            if valid:
+                if not at_boundary:  # V(t + dt) = V_term does not depend on w
+                    net_add_1d(vw, f_now, dt * (-eta * (1.0 - Dt / tau) * delta))
+                net_add_1d(vw, f_prev, dt * (eta * delta))
+        elif at_boundary:  # the symmetric rule at a failure: Eq. 15 (x_dot is not defined)
+            net_add_1d(vw, fv, dt * (eta * delta))
+        else:  # Eq. 12: w_dot = eta delta [b(x) / tau - (db/dx) x_dot]
+            net_outer_deriv(fv, x_dot, P, BOD)
+            net_add_symmetric(vw, fv, eta * delta, dt, tau, x_dot[D - 1], BOD)
+        if live:  # the policy and the model learn only from real transitions
+            _learn_policy(vg, learned, sc, delta, nz, fa, aw, x, x1, u, z, fm, fhat, mw, mgi,
+                          mgf, mcen)
+
+        # bookkeeping (loop.run_batch)
+        t_start = k * dt
+        k += 1
+        if live and task_up(task, x1):
+            t_up += dt
+        ret += dt * r
+        disc += dt * np.exp(-t_start / tau) * r
+        bad = not np.isfinite(delta)
+        if live:
+            x, x1 = x1, x
+            fv, fv1 = fv1, fv
+        if failed:
+            fail_k = k
+            if ends_at_failure:  # the terminal period's exact value (boundary rule)
+                ret += r_term * sc[S_TERM_T]
+                disc += np.exp(-k * dt / tau) * sc[S_V_TERM]
+            else:
+                term = n_term
+        elif not live:
+            term -= 1
+        if (bad or (failed and ends_at_failure) or (not live and term == 0)
+                or (live and not failed and k >= steps)):
+            break
+
+    terminated = fail_k > 0
+    phys = fail_k if terminated else k
+    lim = sc[S_LIMIT]
+    diverged = _out_of_range(vw, lim) or _out_of_range(aw, lim) or _out_of_range(mw, lim)
+    return phys, t_up, ret, disc, phys * dt, terminated, bad, diverged
+
+
+# ---------------------------------------------------------------------------------------
+# the discrete actor-critic on boxes (loop._step_discrete)
+# ---------------------------------------------------------------------------------------
+
+
+@_njit()
+def box_index(nb, low, high, periodic, x):
+    """The flat index of the box of ``x`` (ngnet.box_index): ``nb[d]`` equal boxes over
+    [low[d], high[d]], periodic dimensions wrap, the others clip to the edge boxes."""
+    flat = 0
+    for d in range(nb.shape[0]):
+        k = nb[d]
+        z = (x[d] - low[d]) / (high[d] - low[d])
+        if periodic[d]:
+            z = np.mod(z, 1.0)
+        f = np.floor(z * k)
+        i = 0 if not f >= 0.0 else (k - 1 if f > k - 1 else int(f))  # nan: box 0, as numpy
+        flat = flat * k + i
+    return flat
+
+
+@_njit()
+def _trial_discrete(task, tp, reward, sc, dsc, nb, low, high, periodic, u_max, x0, noise,
+                    pv, pa):
+    """One trial of the discrete actor-critic (Barto, Sutton & Anderson 1983; Fig. 4A), as
+    loop._step_discrete, updating the tables in place: ``pv`` the critic's (ACE) values p(s),
+    ``pa`` the actor's (ASE) preferences w(s), one per box. ``dsc`` = (gamma, lam, eta,
+    eta_A, noise, p_term); returns as :func:`_trial`.
+
+    Each step: ``y = sign(w[s] + noise N)``, u = u_max y; ``rhat = r + gamma p(s') - p(s)``
+    (at a failure under the boundary rule p(s') = p_term, the per-step value of the terminal
+    period); the traces ``xbar <- lam xbar + (1 - lam) 1[s]``, ``e <- lam e + (1 - lam) y
+    1[s]`` and ``p += eta rhat xbar``, ``w += eta_A rhat e``. Both traces are zero at the
+    trial's start, so they and the updates are computed on the boxes visited so far in the
+    trial (in the order of the reference's dense loops for each box). In the frozen
+    terminal period only the critic learns (the actor's increments are zero there).
+    """
+    dt, tau = sc[S_DT], sc[S_TAU]
+    gamma, lam, eta, eta_a, sd, p_term = dsc[0], dsc[1], dsc[2], dsc[3], dsc[4], dsc[5]
+    n = x0.shape[0]
+    steps = noise.shape[0]
+    r_term, n_term = sc[S_TERM_R], int(sc[S_N_TERM])
+    boundary = sc[S_BOUNDARY] != 0.0
+    ends_at_failure = boundary or n_term == 0  # else: the frozen terminal period
+    x, x1 = x0.copy(), np.empty(n)
+    u = np.empty(1)
+    k1, k2, k3, k4, tmp = np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+    xbar, e = np.zeros(pv.shape[0]), np.zeros(pv.shape[0])  # the ACE and ASE traces
+    seen = np.zeros(pv.shape[0], dtype=np.bool_)
+    visited = np.empty(pv.shape[0], dtype=np.int64)
+    n_seen = 0
+
+    s = box_index(nb, low, high, periodic, x)
+    k = fail_k = term = 0
+    t_up = ret = disc = 0.0
+    bad = False
+    while True:
+        live = term == 0
+        y = 0.0
+        if live:
+            y = 1.0 if pa[s] + sd * noise[k, 0] >= 0.0 else -1.0  # the ASE's action
+            u[0] = u_max[0] * y
+            rk4(task, tp, x, u, dt, x1, k1, k2, k3, k4, tmp)
+            r = task_reward(task, reward, x)  # per-step reward R(x), values in units V/dt
+            failed = task_failed(task, tp, x1)
+            s1 = box_index(nb, low, high, periodic, x1)
+        else:  # the frozen terminal period
+            r = r_term
+            failed = False
+            s1 = s
+        p1 = p_term if failed and boundary else pv[s1]
+        rhat = r + gamma * p1 - pv[s]  # the ACE's internal reinforcement
+        if not seen[s]:
+            seen[s] = True
+            visited[n_seen] = s
+            n_seen += 1
+        cv, ca = eta * rhat, eta_a * rhat
+        for i in range(n_seen):
+            j = visited[i]
+            xb = xbar[j] * lam
+            if j == s:
+                xb += 1.0 - lam
+            xbar[j] = xb
+            pv[j] += cv * xb
+            if live:
+                ej = e[j] * lam
+                if j == s:
+                    ej += (1.0 - lam) * y
+                e[j] = ej
+                pa[j] += ca * ej
+
+        # bookkeeping (loop.run_batch)
+        t_start = k * dt
+        k += 1
+        if live and task_up(task, x1):
+            t_up += dt
+        ret += dt * r
+        disc += dt * np.exp(-t_start / tau) * r
+        bad = not np.isfinite(rhat)
+        if live:
+            x, x1 = x1, x
+            s = s1
+        if failed:
+            fail_k = k
+            if ends_at_failure:
+                ret += r_term * sc[S_TERM_T]
+                disc += np.exp(-k * dt / tau) * sc[S_V_TERM]
+            else:
+                term = n_term
+        elif not live:
+            term -= 1
+        if (bad or (failed and ends_at_failure) or (not live and term == 0)
+                or (live and not failed and k >= steps)):
+            break
+
+    terminated = fail_k > 0
+    phys = fail_k if terminated else k
+    diverged = _out_of_range(pv, sc[S_LIMIT]) or _out_of_range(pa, sc[S_LIMIT])
+    return phys, t_up, ret, disc, phys * dt, terminated, bad, diverged
+
+
 # ---------------------------------------------------------------------------------------
 # the Python side: configuration, records, runs
 # ---------------------------------------------------------------------------------------
@@ -807,11 +1223,34 @@ def supports(cfg: RunConfig) -> bool:
     return _setup(cfg) is not None
 
 
+SUPPORTED = ("the pendulum and the cart-pole with value-gradient (exact or learned gain) or "
+             "actor-critic under the eligibility rule (kappa >= dt), td0, residual-gradient "
+             "(actor-critic: euler_dt = dt only) or symmetric, and the discrete actor-critic")
+
+
+def _kernel(cfg: RunConfig) -> str | None:
+    """The kernel that runs ``cfg``: ``trace`` (:func:`_trial`), ``plain``
+    (:func:`_trial_plain`), ``discrete`` (:func:`_trial_discrete`) or None."""
+    p, v, dt = cfg.policy, cfg.value, cfg.trial.dt
+    if cfg.task.name not in TASK_CODES:
+        return None
+    if p.method == "discrete-ac":
+        return "discrete"
+    if p.method not in METHOD_CODES:
+        return None
+    if v.rule != "eligibility":
+        return "plain"
+    if v.kappa > dt:
+        return "trace"
+    # kappa = dt: the trace decays to zero every step (1 - dt/kappa = 0, as the reference
+    # computes it), so it is dt b(x(t)) and the lazy scale D would be zero
+    return "plain" if 1.0 - dt / v.kappa == 0.0 else None
+
+
 def _setup(cfg: RunConfig):
-    """loop.setup(cfg) if the fast path supports the configuration, else None."""
-    p, v = cfg.policy, cfg.value
-    if (cfg.task.name not in TASK_CODES or p.method not in METHOD_CODES
-            or v.rule != "eligibility" or not v.kappa > cfg.trial.dt):
+    """(loop.setup(cfg), kernel) if the fast path supports the configuration, else None."""
+    kind = _kernel(cfg)
+    if kind is None:
         return None
     try:
         su = loop.setup(cfg)
@@ -820,7 +1259,11 @@ def _setup(cfg: RunConfig):
     if ((cfg.task.name, su.reward) not in REWARD_CODES or su.task.m != 1
             or not np.all(np.isfinite(su.task.u_max))):
         return None
-    return su
+    if cfg.policy.method == "actor-critic" and su.euler_m > 1:
+        # the reference's actor learns in the first Delta-t too, from a TD error against
+        # the empty ring buffer (docs/DEVIATIONS.md, "Speed"): left to the reference
+        return None
+    return su, kind
 
 
 def _grid_arrays(grid) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -864,35 +1307,79 @@ def run_batch(cfg: RunConfig, seeds: Sequence[np.random.SeedSequence],
     """
     if not _NUMBA:
         raise ValueError("the fast path needs numba (pip install hjbrl[fast])")
-    su = _setup(cfg)
-    if su is None:
+    plan = _setup(cfg)
+    if plan is None:
         raise ValueError("the fast path does not support this configuration; use "
                          "hjbrl.core.loop.run_batch")
-    task, p = su.task, cfg.policy
-    ac = p.method == "actor-critic"
-    learned = p.method == "value-gradient" and p.gain == "learned"
-    consts = (TASK_CODES[task.name], _task_params(task), REWARD_CODES[(task.name, su.reward)],
-              METHOD_CODES[p.method], learned, _scalars(su), np.asarray(task.u_max, float))
-    vg, ag, mg = (_grid_arrays(g) for g in (su.value_grid, su.actor_grid if ac else None,
-                                            su.model_grid if learned else None))
-    return [_run_one(su, consts, vg, ag, mg, seed, i, progress)
+    su, kind = plan
+    learner = _discrete if kind == "discrete" else _continuous
+    return [_run_one(su, learner(su, kind), seed, i, progress)
             for i, seed in enumerate(seeds)]
 
 
-def _run_one(su, consts, vg, ag, mg, seed, rid, progress) -> loop.RunResult:
-    cfg, task = su.cfg, su.task
-    ac, learned = cfg.policy.method == "actor-critic", consts[4]
-    w = np.zeros(su.value_grid.K)  # V(x) = 0 at the start, as loop._init_params
+def _continuous(su, kind: str):
+    """A new run of a continuous method: (trial(x0, n0, noise), params()) over its weights,
+    zero at the start (V(x) = 0, as loop._init_params)."""
+    cfg, task, p = su.cfg, su.task, su.cfg.policy
+    ac = p.method == "actor-critic"
+    learned = p.method == "value-gradient" and p.gain == "learned"
+    head = (TASK_CODES[task.name], _task_params(task), REWARD_CODES[(task.name, su.reward)],
+            METHOD_CODES[p.method], learned)
+    tail = (_scalars(su), np.asarray(task.u_max, float))
+    vg, ag, mg = (_grid_arrays(g) for g in (su.value_grid, su.actor_grid if ac else None,
+                                            su.model_grid if learned else None))
+    w = np.zeros(su.value_grid.K)
     aw = np.zeros((task.m, su.actor_grid.K if ac else 1))  # the actor, one row per action
     mw = np.zeros((task.n, su.model_grid.K if learned else 1))  # the model, one row per x_i
-    trace = np.zeros(su.value_grid.K)
+    if kind == "trace":
+        trace = np.zeros(su.value_grid.K)
+
+        def trial(x0, n0, noise):
+            return _trial(*head, *tail, x0, n0, noise, w, trace, *vg, aw, *ag, mw, *mg)
+    else:
+        rule = (RULE_CODES[cfg.value.rule], su.euler_m)
+
+        def trial(x0, n0, noise):
+            return _trial_plain(*head, *rule, *tail, x0, n0, noise, w, *vg, aw, *ag, mw, *mg)
+
+    def params():
+        out = {"value": w}
+        if ac:
+            out["actor"] = np.ascontiguousarray(aw.T)
+        if learned:
+            out["model"] = np.ascontiguousarray(mw.T)
+        return out
+
+    return trial, params
+
+
+def _discrete(su, kind: str):
+    """A new run of the discrete actor-critic: (trial, params()) over its tables (zero)."""
+    task, d = su.task, su.cfg.discrete
+    nb, low, high, periodic = su.boxes
+    pv, pa = np.zeros(int(np.prod(nb))), np.zeros(int(np.prod(nb)))
+    p_term = task.terminal_reward * (1 - d.gamma**su.n_term) / (1 - d.gamma)  # as the loop
+    args = (TASK_CODES[task.name], _task_params(task), REWARD_CODES[(task.name, su.reward)],
+            _scalars(su), np.array([d.gamma, d.lam, d.eta, d.eta_actor, d.noise, p_term]),
+            np.array(nb, dtype=np.int64), np.array(low, dtype=float),
+            np.array(high, dtype=float), np.array(periodic, dtype=np.bool_),
+            np.asarray(task.u_max, float))
+
+    def trial(x0, n0, noise):
+        return _trial_discrete(*args, x0, noise, pv, pa)
+
+    return trial, lambda: {"value": pv, "actor": pa}
+
+
+def _run_one(su, learner, seed, rid, progress) -> loop.RunResult:
+    cfg = su.cfg
+    trial, params = learner
     rng = np.random.default_rng(seed)
     records: list[tuple] = []
     successes, total, crit, diverged = 0, 0, None, False
     while True:
         x0, n0, buf = loop._start_trial(su, rng)
-        k, t_up, ret, disc, T_end, terminated, bad, out_of_range = _trial(
-            *consts, x0, n0, buf, w, trace, *vg, aw, *ag, mw, *mg)
+        k, t_up, ret, disc, T_end, terminated, bad, out_of_range = trial(x0, n0, buf)
         total += k
         bad_w = out_of_range or bad
         success = bool(t_up > cfg.trial.success_time)
@@ -908,12 +1395,7 @@ def _run_one(su, consts, vg, ag, mg, seed, rid, progress) -> loop.RunResult:
             break
     cols = list(zip(*records, strict=True))
     trials = {name: np.asarray(col) for name, col in zip(loop.TRIAL_COLUMNS, cols, strict=True)}
-    params = {"value": w}
-    if ac:
-        params["actor"] = np.ascontiguousarray(aw.T)
-    if learned:
-        params["model"] = np.ascontiguousarray(mw.T)
-    return loop.RunResult(trials, crit, crit is not None, diverged, total, params)
+    return loop.RunResult(trials, crit, crit is not None, diverged, total, params())
 
 
-__all__ = ["FOLD_BELOW", "available", "run_batch", "supports"]
+__all__ = ["FOLD_BELOW", "SUPPORTED", "available", "run_batch", "supports"]
