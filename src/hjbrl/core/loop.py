@@ -437,9 +437,8 @@ def backend_for(cfg: RunConfig, backend: str | None = None) -> str:
 
     ok = fast.available() and fast.supports(cfg)
     if choice == "fast" and not ok:
-        raise ValueError("HJBRL_BACKEND=fast: the fast path needs numba and supports "
-                         "value-gradient and actor-critic with the eligibility rule on the "
-                         "pendulum and the cart-pole")
+        raise ValueError(f"HJBRL_BACKEND=fast: the fast path needs numba and supports "
+                         f"{fast.SUPPORTED}")
     return "fast" if ok else "numpy"
 
 
