@@ -2,7 +2,7 @@
 and the numba fast path, measured side by side in one process; the step cost against the
 number of bases; peak resident memory of a worker.
 
-    python -m benchmarks.bench [--task pendulum|cartpole] [--method value-gradient|actor-critic]
+    python -m benchmarks.bench [--task pendulum|cartpole] [--method METHOD]
 
 or ``benchmarks.bench.run(task=None, method=None) -> str`` (the printed table). Rates are
 run-steps (physics steps of all runs) per second of CPU time of the measuring process, a
@@ -16,6 +16,12 @@ trials (one run after the other, as in use: its per-call set-up is then negligib
 baseline learns the first steps of seed 0 (it learns one run at a time). Rates count the
 physics steps; the steps of the frozen terminal period after a failure are not counted,
 though every learner spends time on them.
+
+A second table compares the numpy reference and the fast path on the pendulum's other value
+rules (Fig. 6: TD(0) and the residual gradient with Delta-t = 0.1, the symmetric rule) and
+the discrete actor-critic (Fig. 5), value-gradient policy with the exact gain; the baseline
+implements the eligibility rule only. Runs that diverge stop early (the symmetric rule's
+often do, as in the sweeps), so those rows measure fewer steps.
 """
 
 from __future__ import annotations
@@ -31,6 +37,11 @@ from typing import Any
 TASKS = ("pendulum", "cartpole")
 METHODS = {"vg-exact": ("value-gradient", "exact"), "vg-learned": ("value-gradient", "learned"),
            "actor-critic": ("actor-critic", "exact")}
+# the other value rules and the discrete actor-critic, pendulum: (policy.method, value)
+RULES = {"td0": ("value-gradient", {"rule": "td0"}),
+         "residual-gradient": ("value-gradient", {"rule": "residual-gradient", "euler_dt": 0.1}),
+         "symmetric": ("value-gradient", {"rule": "symmetric"}),
+         "discrete-ac": ("discrete-ac", {})}
 TARGETS = {"pendulum": 50.0, "cartpole": 100_000.0}  # fast/baseline ratio; run-steps/s
 RSS_LIMIT_MB = 500.0
 # workloads (each measured REPS times, the best rate kept): trials of the 5 runs of the
@@ -43,7 +54,8 @@ GRIDS = ((3, 3, 5, 5), (7, 7, 15, 15), (9, 9, 21, 21), (15, 15, 15, 15))  # cart
 _ONE_THREAD = {v: "1" for v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")}
 
 
-def _cfg(task: str, method: str, gain: str, max_trials: int, grid: tuple | None = None):
+def _cfg(task: str, method: str, gain: str, max_trials: int, grid: tuple | None = None,
+         value: dict | None = None):
     from hjbrl.core import config
 
     d = config.paper_defaults(task)
@@ -51,6 +63,8 @@ def _cfg(task: str, method: str, gain: str, max_trials: int, grid: tuple | None 
     d["stop"] = {"successes": 10**6, "max_trials": max_trials}
     if grid is not None:
         d["networks"] = {"value": {"n": list(grid)}}
+    if value:
+        d["value"] = {**d.get("value", {}), **value}
     return config.from_dict(d)
 
 
@@ -87,6 +101,19 @@ def _throughput(task: str, method: str, gain: str) -> dict[str, float]:
     }
 
 
+def _rule_throughput(key: str) -> dict[str, float]:
+    """numpy and fast rates of one of RULES on the pendulum (the workloads of _throughput)."""
+    from hjbrl.core import fast, loop
+
+    method, value = RULES[key]
+    cfg = _cfg("pendulum", method, "exact", TRIALS["pendulum"], value=value)
+    long = _cfg("pendulum", method, "exact", FAST_TRIALS["pendulum"], value=value)
+    seeds = _seeds(5)
+    fast.run_batch(_cfg("pendulum", method, "exact", 1, value=value), seeds[:1])  # compile
+    return {"numpy": _best_rate(lambda: loop.run_batch(cfg, seeds, backend="numpy"), reps=2),
+            "fast": _best_rate(lambda: fast.run_batch(long, seeds))}
+
+
 def _basis_scaling() -> list[dict[str, float]]:
     import numpy as np
 
@@ -108,7 +135,7 @@ def _basis_scaling() -> list[dict[str, float]]:
 
 def _measure(task: str | None, method: str | None, scaling: bool) -> dict[str, Any]:
     """All throughput measurements, in this (fresh, spawned) process."""
-    out: dict[str, Any] = {"rows": [], "scaling": []}
+    out: dict[str, Any] = {"rows": [], "scaling": [], "rules": []}
     for t in TASKS:
         if task not in (None, t):
             continue
@@ -116,6 +143,10 @@ def _measure(task: str | None, method: str | None, scaling: bool) -> dict[str, A
             if method not in (None, key, m):
                 continue
             out["rows"].append({"task": t, "method": m, "gain": g, **_throughput(t, m, g)})
+    if task in (None, "pendulum"):
+        for key in RULES:
+            if method in (None, key):
+                out["rules"].append({"task": "pendulum", "rule": key, **_rule_throughput(key)})
     if scaling:
         out["scaling"] = _basis_scaling()
     out["rss_mb"] = _peak_rss_mb()
@@ -168,6 +199,15 @@ def _table(res: dict[str, Any], workers: list[tuple[str, dict]]) -> str:
     lines.append("baseline: benchmarks/baseline.py, one run, dense networks; numpy: "
                  "hjbrl.core.loop (5 runs in lockstep); fast: hjbrl.core.fast (numba)")
     lines.append("")
+    if res.get("rules"):
+        lines.append("other value rules (Fig. 6; residual-gradient with euler_dt = 0.1) and the "
+                     "discrete actor-critic (Fig. 5), value-gradient exact gain")
+        head = f"{'task':<9} {'rule / method':<18} {'numpy':>9} {'fast':>10} {'fast/numpy':>10}"
+        lines += [head, "-" * len(head)]
+        for r in res["rules"]:
+            lines.append(f"{r['task']:<9} {r['rule']:<18} {r['numpy']:>9,.0f} "
+                         f"{r['fast']:>10,.0f} {r['fast'] / r['numpy']:>10.1f}")
+        lines.append("")
     if res["scaling"]:
         lines.append("cart-pole value-gradient (exact gain): step cost against the number of "
                      "bases K (L = bases in the local window)")
@@ -213,15 +253,16 @@ def run(task: str | None = None, method: str | None = None) -> str:
     """Measure and return the table (see the module docstring).
 
     ``task`` (pendulum, cartpole) and ``method`` (vg-exact, vg-learned, actor-critic, or
-    value-gradient for both gains) restrict the throughput rows; the basis-count table is
+    value-gradient for both gains; td0, residual-gradient, symmetric, discrete-ac for the
+    pendulum's numpy-vs-fast rows) restrict the throughput rows; the basis-count table is
     measured with cart-pole vg-exact rows. Raises ValueError on an unknown task or method,
     ImportError without numba.
     """
     if task not in (None, *TASKS):
         raise ValueError(f"unknown task {task!r}; choose one of {', '.join(TASKS)}")
-    if method not in (None, "value-gradient", *METHODS):
-        raise ValueError(f"unknown method {method!r}; choose one of {', '.join(METHODS)} "
-                         f"(or value-gradient)")
+    if method not in (None, "value-gradient", *METHODS, *RULES):
+        raise ValueError(f"unknown method {method!r}; choose one of "
+                         f"{', '.join((*METHODS, *RULES))} (or value-gradient)")
     from hjbrl.core import fast
 
     if not fast.available():
@@ -238,7 +279,7 @@ def run(task: str | None = None, method: str | None = None) -> str:
 def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--task", choices=TASKS)
-    ap.add_argument("--method", choices=(*METHODS, "value-gradient"))
+    ap.add_argument("--method", choices=(*METHODS, "value-gradient", *RULES))
     args = ap.parse_args(argv)
     print(run(args.task, args.method))
 
