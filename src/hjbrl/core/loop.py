@@ -342,8 +342,8 @@ def _step(su: Setup, bt: _Batch, learn: bool = True, explore: bool = True
 
         # the policy and the model learn only from real transitions, not the frozen period
         if p.method == "actor-critic":  # Eq. 20
-            ngnet.scatter_add(P["actor"], fa, dt * policies.srv_rate(delta * live, bt.n, fa.b,
-                                                                     p.eta_actor))
+            ngnet.scatter_add(P["actor"], fa, dt * policies.srv_rate(delta * (live & valid),
+                                                                     bt.n, fa.b, p.eta_actor))
         elif p.method == "value-gradient" and p.gain == "learned":  # Eq. 36
             fm = ngnet.features(su.model_grid, np.concatenate([x, u], 1), deriv=False)
             err = ((x1 - x) / dt - _local_out(P["model"], fm)) * live[:, None]
@@ -355,7 +355,7 @@ def _step(su: Setup, bt: _Batch, learn: bool = True, explore: bool = True
             A_u = (h * bu).sum(1)
             A_max = A_act[rows, best]
             coef = dt * policies.advantage_rate(A_u, A_max, delta, bu, bu_act[best], a.eta,
-                                                a.eta_norm) * live[:, None]
+                                                a.eta_norm) * (live & valid)[:, None]
             ngnet.scatter_add(P["advantage"], fv, fv.b[:, :, None] * coef[:, None, :])
 
     bt.x = x1
