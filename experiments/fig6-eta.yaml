@@ -13,13 +13,13 @@ defaults:
 conditions:
   residual-gradient:
     value: {rule: residual-gradient}
-    sweep: {value.euler_dt: [0.02, 0.1, 0.5, 1.0], value.eta: [0.3, 1.0, 3.0, 10.0]}
+    sweep: {value.euler_dt: [0.02, 0.1, 0.5, 1.0], value.eta: [0.3, 1.0, 3.0, 10.0, 30.0, 100.0]}
   td0:
     value: {rule: td0}
-    sweep: {value.euler_dt: [0.02, 0.1, 0.5, 1.0], value.eta: [0.3, 1.0, 3.0, 10.0]}
+    sweep: {value.euler_dt: [0.02, 0.1, 0.5, 1.0], value.eta: [0.3, 1.0, 3.0, 10.0, 30.0, 100.0]}
   eligibility:
     value: {rule: eligibility}
-    sweep: {value.kappa: [0.02, 0.1, 0.5, 1.0], value.eta: [0.3, 1.0, 3.0, 10.0]}
+    sweep: {value.kappa: [0.02, 0.1, 0.5, 1.0], value.eta: [0.3, 1.0, 3.0, 10.0, 30.0, 100.0]}
   symmetric:
     value: {rule: symmetric}
     sweep: {value.eta: [0.1, 0.3, 1.0]}
