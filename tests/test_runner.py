@@ -77,7 +77,9 @@ def test_a_run_in_a_batch_equals_the_run_alone(tiny_spec):
 
     s = spec.load(str(tiny_spec))
     cond = s.condition("vg-learned")
-    batch = runner.make_batches(runner.plan(s, only=["vg-learned"]), s.root_seed, 1)[0]
+    batch = runner.make_batches(runner.plan(s, only=["vg-learned"]), s.root_seed, 1,
+                                batch_size=10)[0]
+    assert len(batch.seeds) == 2
     together = runner.run_job(batch)
     alone = loop.run_batch(cond.config, [runner.seed_sequence(s.root_seed, cond.name, 1)])[0]
     for k in results.TRIAL_COLUMNS:
@@ -201,7 +203,7 @@ class Recorder:
 
 def test_progress_reaches_the_parent_from_worker_processes(tiny_spec, tmp_path):
     rec = Recorder()
-    report = _run(tiny_spec, tmp_path, workers=2, reporter=rec)
+    report = _run(tiny_spec, tmp_path, workers=2, reporter=rec, batch_size=2)
     n_trials = len(results.read_csv(report.exp_dir / "trials.csv"))
     assert len(rec.trials) == n_trials
     assert rec.started == rec.finished == 1 and len(rec.batches) == 4
@@ -214,7 +216,7 @@ def test_plain_and_rich_reporters(tiny_spec, tmp_path):
     from rich.console import Console
 
     lines = []
-    _run(tiny_spec, tmp_path / "plain", workers=1, only=["discrete-ac"],
+    _run(tiny_spec, tmp_path / "plain", workers=1, only=["discrete-ac"], batch_size=2,
          reporter=runner.PlainReporter(lines.append))
     assert lines[0].startswith("tiny: 2 runs in 1 batches on 1 process workers")
     assert "discrete-ac seeds 0-1" in lines[1] and len(lines) == 2
@@ -241,3 +243,15 @@ def test_evaluate_writes_eval_csv_deterministically(tiny_spec, tmp_path):
     assert runner.evaluate_dir(report.exp_dir, episodes=3).read_bytes() == first
     with pytest.raises(runner.RunnerError, match="--episodes"):
         runner.evaluate_dir(report.exp_dir, episodes=0)
+
+
+def test_default_batches_follow_the_backend(tiny_spec):
+    """The fast path gets small batches (load balance); numpy keeps lockstep batches."""
+    from hjbrl.core import loop
+
+    s = spec.load(str(tiny_spec))
+    runs = runner.plan(s, seeds=8)
+    batches = runner.make_batches(runs, s.root_seed, 2)
+    for b in batches:
+        fast = loop.backend_for(b.config) == "fast"
+        assert len(b.seeds) == (2 if fast else 8)

@@ -111,17 +111,30 @@ class Batch:
 
 def make_batches(runs: Sequence[Run], root_seed: int, workers: int,
                  batch_size: int | None = None, core: str | None = None) -> list[Batch]:
-    """Group runs by condition into batches of at most ``batch_size`` (default: as large as
-    possible while still giving every worker a batch)."""
-    if batch_size is None:
-        batch_size = max(1, math.ceil(len(runs) / max(1, workers)))
+    """Group runs by condition into batches of at most ``batch_size`` runs.
+
+    The default depends on the backend (:func:`hjbrl.core.loop.backend_for`): the numpy
+    reference gains from learning many runs in lockstep, so its batches are as large as
+    possible while still giving every worker a batch; the compiled fast path learns run
+    after run anyway, so its batches are small (a condition split in ``2 * workers``) and
+    the workers stay busy to the end. Results do not depend on the grouping.
+    """
+    from hjbrl.core import loop
+
+    workers = max(1, workers)
     by_condition: dict[str, list[Run]] = {}
     for run in runs:
         by_condition.setdefault(run.condition, []).append(run)
     batches: list[Batch] = []
     for condition, group in by_condition.items():
-        for i in range(0, len(group), batch_size):
-            chunk = group[i:i + batch_size]
+        size = batch_size
+        if size is None:
+            if loop.backend_for(group[0].config) == "fast":
+                size = max(1, math.ceil(len(group) / (2 * workers)))
+            else:
+                size = max(1, math.ceil(len(runs) / workers))
+        for i in range(0, len(group), size):
+            chunk = group[i:i + size]
             batches.append(Batch(
                 index=len(batches), condition=condition, config=chunk[0].config,
                 seeds=tuple(r.seed for r in chunk),
