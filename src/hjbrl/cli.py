@@ -6,6 +6,7 @@ and the failures listed at the end); 2 bad input (one line on stderr, nothing wr
 
 from __future__ import annotations
 
+import contextlib
 import os
 import sys
 from pathlib import Path
@@ -248,20 +249,27 @@ def run(
         return
 
     failures: list[tuple[str, runner.Outcome]] = []
-    for s, runs in plans:
-        reporter = runner.reporter_for(quiet, console)
-        try:
-            report = runner.execute(s, runs, out, workers=n_workers, executor=executor,
-                                    address=address, force=force, reporter=reporter,
-                                    argv=sys.argv)
-        except runner.RunnerError as exc:
-            _fail(exc)
-        failures.extend((s.name, o) for o in report.failures)
-        if not quiet:
-            console.print(_summary_table(s.name, report.summary))
-            done = f", {report.skipped} already finished" if report.skipped else ""
-            console.print(f"{len(report.outcomes)} runs in {report.wall_s:.1f} s{done}; "
-                          f"results in {report.exp_dir}")
+    stack = contextlib.ExitStack()
+    try:
+        # one set of workers for every spec: spawned (or connected to) once
+        pool = stack.enter_context(runner.Workers(executor, n_workers, address))
+    except runner.RunnerError as exc:
+        _fail(exc)
+    with stack:
+        for s, runs in plans:
+            reporter = runner.reporter_for(quiet, console)
+            try:
+                report = runner.execute(s, runs, out, workers=n_workers, executor=executor,
+                                        address=address, force=force, reporter=reporter,
+                                        argv=sys.argv, workers_pool=pool)
+            except runner.RunnerError as exc:
+                _fail(exc)
+            failures.extend((s.name, o) for o in report.failures)
+            if not quiet:
+                console.print(_summary_table(s.name, report.summary))
+                done = f", {report.skipped} already finished" if report.skipped else ""
+                console.print(f"{len(report.outcomes)} runs in {report.wall_s:.1f} s{done}; "
+                              f"results in {report.exp_dir}")
     if failures:
         typer.echo(f"{len(failures)} run(s) failed or diverged:", err=True)
         for name, o in failures:

@@ -266,7 +266,13 @@ def process_executor(workers: int, queue: Any) -> Iterator[cf.Executor]:
         try:
             yield pool
         except BaseException:
-            pool.shutdown(wait=False, cancel_futures=True)
+            # Ctrl-C or an error: stop now. A worker survives its own KeyboardInterrupt
+            # (concurrent.futures sends it back as a result) and would go on with queued
+            # batches, so end the processes; finished runs are already on disk.
+            procs = list((getattr(pool, "_processes", None) or {}).values())
+            pool.shutdown(wait=False, cancel_futures=True)  # (forgets its processes)
+            for proc in procs:
+                proc.terminate()
             raise
 
 
@@ -512,8 +518,12 @@ class Report:
 def execute(spec: Spec, runs: Sequence[Run], out: Path, *, workers: int = 1,
             executor: str = "process", address: str | None = None, force: bool = False,
             reporter: Reporter | None = None, argv: Sequence[str] = (),
-            batch_size: int | None = None, core: str | None = None) -> Report:
+            batch_size: int | None = None, core: str | None = None,
+            workers_pool: Workers | None = None) -> Report:
     """Run ``runs`` of ``spec`` into ``out/<spec.name>``, skipping finished ones.
+
+    ``workers_pool``: workers already started (by the CLI, for all its specs); otherwise
+    this spec starts its own.
 
     Files: the resolved spec and the manifest first, then each run's folder as its batch
     comes back, then the combined CSVs and the final manifest. A failing or diverging run
@@ -533,7 +543,12 @@ def execute(spec: Spec, runs: Sequence[Run], out: Path, *, workers: int = 1,
     batches = make_batches(pending, spec.root_seed, workers, batch_size, core)
     report = Report(exp_dir=exp, skipped=len(runs) - len(pending))
     # Connect to (or start) the workers first: a bad --address writes nothing.
-    with open_executor(executor, workers, len(batches), address, reporter) as pool:
+    if workers_pool is not None:
+        workers_pool.reporter = reporter
+        opened: Any = contextlib.nullcontext(workers_pool.pool if batches else None)
+    else:
+        opened = open_executor(executor, workers, len(batches), address, reporter)
+    with opened as pool:
         if force and exp.exists():
             shutil.rmtree(exp)
         exp.mkdir(parents=True, exist_ok=True)
@@ -594,39 +609,68 @@ def _run_statuses(exp: Path, names: Sequence[str], statuses: dict[tuple[str, int
     return rows
 
 
+class Workers:
+    """The workers of one ``hjbrl run``, shared by all its specs (spawned once).
+
+    For the process executor a queue carries each trial's progress from the workers to a
+    thread that feeds the current spec's ``reporter.trial``. Use as a context manager.
+    """
+
+    def __init__(self, executor: str, workers: int, address: str | None = None,
+                 reporter: Reporter | None = None, max_batches: int | None = None):
+        self.kind, self.workers, self.address = executor, workers, address
+        self.reporter: Reporter = reporter or QuietReporter()
+        self.max_batches = max_batches
+        self.pool: cf.Executor | None = None
+        self._stack = contextlib.ExitStack()
+
+    def __enter__(self) -> Workers:
+        n = self.workers if self.max_batches is None else min(self.workers, self.max_batches)
+        if n < 1:
+            return self
+        try:
+            if self.kind == "dask":
+                self.pool = self._stack.enter_context(dask_executor(n, self.address))
+                return self
+            ctx = multiprocessing.get_context(_start_method())
+            queue = ctx.Queue()
+
+            def drain() -> None:
+                while True:
+                    item = queue.get()
+                    if item is None:
+                        return
+                    self.reporter.trial(*item)
+
+            thread = threading.Thread(target=drain, name="hjbrl-progress", daemon=True)
+            thread.start()
+
+            def stop() -> None:
+                queue.put(None)
+                thread.join(timeout=5)
+                queue.close()
+                queue.join_thread()
+
+            self._stack.callback(stop)
+            self.pool = self._stack.enter_context(process_executor(n, queue))
+        except BaseException:
+            self._stack.close()
+            raise
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        self._stack.__exit__(*exc)
+
+
 @contextlib.contextmanager
 def open_executor(executor: str, workers: int, n_batches: int, address: str | None,
                   reporter: Reporter) -> Iterator[cf.Executor | None]:
-    """The executor for ``n_batches`` batches (None if there is nothing to run). For the
-    process executor, a queue carries each trial's progress from the workers to a thread
-    that feeds ``reporter.trial``."""
+    """An executor for ``n_batches`` batches of one spec (None if there is nothing to run)."""
     if n_batches == 0:
         yield None
         return
-    if executor == "dask":
-        with dask_executor(workers, address) as pool:
-            yield pool
-        return
-    ctx = multiprocessing.get_context(_start_method())
-    queue = ctx.Queue()
-
-    def drain() -> None:
-        while True:
-            item = queue.get()
-            if item is None:
-                return
-            reporter.trial(*item)
-
-    thread = threading.Thread(target=drain, name="hjbrl-progress", daemon=True)
-    thread.start()
-    try:
-        with process_executor(min(workers, n_batches), queue) as pool:
-            yield pool
-    finally:
-        queue.put(None)
-        thread.join(timeout=5)
-        queue.close()
-        queue.join_thread()
+    with Workers(executor, workers, address, reporter, max_batches=n_batches) as w:
+        yield w.pool
 
 
 def _collect(pool: cf.Executor | None, batches: Sequence[Batch]
