@@ -29,7 +29,6 @@ from __future__ import annotations
 import argparse
 import concurrent.futures as cf
 import multiprocessing as mp
-import os
 import resource
 import time
 from typing import Any
@@ -51,7 +50,6 @@ FAST_TRIALS = {"pendulum": 60, "cartpole": 80}
 BASELINE_STEPS = {"pendulum": 3000, "cartpole": 400}
 REPS = 3
 GRIDS = ((3, 3, 5, 5), (7, 7, 15, 15), (9, 9, 21, 21), (15, 15, 15, 15))  # cart-pole
-_ONE_THREAD = {v: "1" for v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")}
 
 
 def _cfg(task: str, method: str, gain: str, max_trials: int, grid: tuple | None = None,
@@ -171,18 +169,13 @@ def _worker_rss(grid: tuple | None) -> dict[str, float]:
 
 
 def _in_fresh_process(fn, *args):
-    """Run ``fn(*args)`` in a spawned interpreter with BLAS on one thread."""
-    saved = {k: os.environ.get(k) for k in _ONE_THREAD}
-    os.environ.update(_ONE_THREAD)
-    try:
-        with cf.ProcessPoolExecutor(1, mp_context=mp.get_context("spawn")) as ex:
-            return ex.submit(fn, *args).result()
-    finally:
-        for k, v in saved.items():
-            if v is None:
-                os.environ.pop(k, None)
-            else:
-                os.environ[k] = v
+    """Run ``fn(*args)`` in a spawned interpreter with BLAS on one thread (as the runner's
+    workers)."""
+    from hjbrl.runner import single_threaded_env
+
+    with single_threaded_env(), cf.ProcessPoolExecutor(
+            1, mp_context=mp.get_context("spawn")) as ex:
+        return ex.submit(fn, *args).result()
 
 
 def _table(res: dict[str, Any], workers: list[tuple[str, dict]]) -> str:

@@ -13,8 +13,6 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from hjbrl import results
 
 PlotFn = Callable[[Path, str], list[Path]]
@@ -55,13 +53,7 @@ def _figures_module() -> Any:
 
 
 def read_spec(exp_dir: Path) -> dict[str, Any]:
-    path = Path(exp_dir) / results.SPEC_FILE
-    if not path.is_file():
-        raise PlotError(f"{exp_dir}: not an hjbrl results folder (no {results.SPEC_FILE})")
-    data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    if not isinstance(data, dict) or not isinstance(data.get("conditions"), dict):
-        raise PlotError(f"{path}: not a resolved hjbrl spec")
-    return data
+    return results.read_spec(exp_dir, PlotError)
 
 
 def requested(exp_dir: Path) -> tuple[list[str], list[str]]:

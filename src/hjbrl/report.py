@@ -35,7 +35,6 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from hjbrl import results
 
@@ -128,13 +127,7 @@ def outcomes(condition: str, trials_to_criterion: Sequence[int | None], max_tria
 
 def read_spec(results_dir: Path) -> dict[str, Any]:
     """The resolved spec of a results folder, as a mapping."""
-    path = Path(results_dir) / results.SPEC_FILE
-    if not path.is_file():
-        raise ReportError(f"{results_dir}: not an hjbrl results folder (no {results.SPEC_FILE})")
-    data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    if not isinstance(data, dict) or not isinstance(data.get("conditions"), dict):
-        raise ReportError(f"{path}: not a resolved hjbrl spec")
-    return data
+    return results.read_spec(results_dir, ReportError)
 
 
 def read_outcomes(results_dir: Path) -> dict[str, Outcomes]:

@@ -366,6 +366,20 @@ def summarize(trials_to_criterion: Sequence[int | None], max_trials: int, *,
 # --- manifest and spec ----------------------------------------------------------------
 
 
+def read_spec(exp_dir: Path, error: type[Exception] = ValueError) -> dict[str, Any]:
+    """The resolved spec of a results folder as a mapping; ``error`` (a one-line message)
+    if the folder is not a results folder."""
+    import yaml
+
+    path = Path(exp_dir) / SPEC_FILE
+    if not path.is_file():
+        raise error(f"{exp_dir}: not an hjbrl results folder (no {SPEC_FILE})")
+    data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    if not isinstance(data, dict) or not isinstance(data.get("conditions"), dict):
+        raise error(f"{path}: not a resolved hjbrl spec")
+    return data
+
+
 def read_manifest(exp_dir: Path) -> dict[str, Any] | None:
     path = Path(exp_dir) / MANIFEST_FILE
     if not path.is_file():
