@@ -10,11 +10,14 @@ Each step (control and learning step ``dt``, Sec. 5) for every active run:
    value weights by the configured rule (Eq. 12, 14, 15 or 17) and the method's other
    networks (Eq. 20, 36, 27), all by Euler steps of ``dt``.
 
-A run's trial ends on failure (then the terminal reward enters as a boundary value,
-:func:`hjbrl.core.values.terminal_value`) or after ``trial.duration``; it then starts its
-next trial at once, whatever the other runs are doing. Each run draws randomness only from
-its own generator (initial state, initial noise and the trial's noise sequence, drawn at
-the trial's start in that order), so its results are the same bits in any batch.
+A run's trial ends after ``trial.duration`` or, on a failure, after the terminal period:
+the state frozen, r = the terminal reward, only the value function learning (the paper's
+"terminated with a reward r(t) = -1 for one second"; ``trial.terminal: boundary`` instead
+ends the trial at once with :func:`hjbrl.core.values.terminal_value` as the boundary value).
+A run then starts its next trial at once, whatever the other runs are doing.
+Each run draws randomness only from its own generator (initial state, initial noise and
+the trial's noise sequence, drawn at the trial's start in that order), so its results are
+the same bits in any batch.
 """
 
 from __future__ import annotations
@@ -305,7 +308,7 @@ def _step(su: Setup, bt: _Batch, learn: bool = True, explore: bool = True
     fv1 = _feats(su, x1)
     V1 = ngnet.value(P["value"], fv1)
 
-    # 4. TD error (Eq. 13) with the terminal boundary value on failure
+    # 4. TD error (Eq. 13); under the boundary rule V(t) at a failure is the terminal value
     m = su.euler_m
     if m == 1:
         V_prev, f_prev, valid = V, fv, np.ones(B, dtype=bool)
@@ -369,8 +372,9 @@ def _step_discrete(su: Setup, bt: _Batch, learn: bool, explore: bool):
     ACE: ``rhat = r + gamma p(s') - p(s)``, trace ``xbar <- lam xbar + (1 - lam) 1[s]``,
     ``v += eta rhat xbar``. ASE: ``y = sign(w[s] + noise N)``,
     ``e <- lam e + (1 - lam) y 1[s]``, ``w += eta_A rhat e``. Per-step reward R(x), so the
-    values are in units of V/dt (Sec. 3.2); on failure p(s') is the terminal value of
-    the terminal reward per step, ``reward (1 - gamma^T) / (1 - gamma)``.
+    values are in units of V/dt (Sec. 3.2). Failures: the frozen terminal period as for
+    the continuous methods (critic only), or under the boundary rule p(s') replaced by the
+    per-step value of the terminal reward, ``reward (1 - gamma^T) / (1 - gamma)``.
     """
     cfg, task, d = su.cfg, su.task, su.cfg.discrete
     dt = cfg.trial.dt
