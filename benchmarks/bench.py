@@ -269,12 +269,49 @@ def run(task: str | None = None, method: str | None = None) -> str:
     return _table(res, workers)
 
 
+PAPER_SPECS = ("fig5", "fig5-grids", "fig6", "fig7a", "fig7b", "fig10")
+PAPER_LIMIT_S = 600.0
+PARALLEL_TARGET = 1.8
+
+
+def paper(workers: tuple[int, ...] = (1, 2)) -> str:
+    """Target 3: wall time of ``hjbrl run`` on the whole paper at the shipped seeds, with 1
+    and 2 workers, each in a fresh process and a fresh results folder (a few minutes)."""
+    import subprocess
+    import sys
+    import tempfile
+
+    walls = {}
+    for n in workers:
+        with tempfile.TemporaryDirectory() as out:
+            t0 = time.perf_counter()
+            subprocess.run([sys.executable, "-m", "hjbrl", "run", *PAPER_SPECS, "--out", out,
+                            "--workers", str(n), "--quiet"], check=False,
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            walls[n] = time.perf_counter() - t0
+    lines = [f"the whole paper: hjbrl run {' '.join(PAPER_SPECS)} (shipped seeds)"]
+    for n, w in walls.items():
+        ok = w <= PAPER_LIMIT_S
+        lines.append(f"  {n} worker(s): {w:7.1f} s wall  (<= {PAPER_LIMIT_S:.0f} s: "
+                     f"{'MET' if ok else 'NOT MET'})")
+    if 1 in walls and 2 in walls:
+        ratio = walls[1] / walls[2]
+        lines.append(f"  parallel speed-up, 2 workers / 1: {ratio:.2f}x  (>= {PARALLEL_TARGET}: "
+                     f"{'MET' if ratio >= PARALLEL_TARGET else 'NOT MET'})")
+    return "\n".join(lines)
+
+
 def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--task", choices=TASKS)
     ap.add_argument("--method", choices=(*METHODS, "value-gradient", *RULES))
+    ap.add_argument("--paper", action="store_true",
+                    help="also time the whole paper with 1 and 2 workers (minutes)")
     args = ap.parse_args(argv)
     print(run(args.task, args.method))
+    if args.paper:
+        print()
+        print(paper())
 
 
 if __name__ == "__main__":

@@ -33,3 +33,8 @@ def main(task: str | None = None, method: str | None = None) -> str:
     method and ImportError if the benchmarks or numba are missing.
     """
     return _bench_module().run(task, method)
+
+
+def paper() -> str:
+    """Time the whole paper with 1 and 2 workers (target 3 of the speed benchmark)."""
+    return _bench_module().paper()

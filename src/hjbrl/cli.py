@@ -406,13 +406,17 @@ def report_(
     typer.echo(str(path))
 
 
-@app.command(epilog=_examples("hjbrl bench", "hjbrl bench --task cartpole --method vg-exact"))
+@app.command(epilog=_examples("hjbrl bench", "hjbrl bench --task cartpole --method vg-exact",
+                             "hjbrl bench --paper"))
 def bench(
     task: Annotated[str | None, typer.Option(metavar="TASK", help="pendulum or cartpole "
                                              "(default: both).")] = None,
     method: Annotated[str | None, typer.Option(metavar="METHOD", help="e.g. vg-exact, "
                                                "vg-learned, actor-critic (default: all).")
                       ] = None,
+    paper: Annotated[bool, typer.Option("--paper", help="Also time the whole paper "
+                                        "(fig5 ... fig10) with 1 and 2 workers: minutes."
+                                        )] = False,
 ) -> None:
     """Measure learning throughput (run-steps per second) against the straightforward
     baseline, in one process run; prints ratios and the basis-count table."""
@@ -420,6 +424,9 @@ def bench(
 
     try:
         typer.echo(bench_mod.main(task, method))
+        if paper:
+            typer.echo("")
+            typer.echo(bench_mod.paper())
     except (ValueError, ImportError) as exc:
         _fail(exc)
 
