@@ -88,14 +88,14 @@ def test_learned_gain_eq37_finite_difference():
     np.testing.assert_allclose(G[:, :, 0], fd, rtol=1e-6, atol=1e-8)
 
 
-def test_failure_uses_terminal_boundary_value():
-    """Over-rotation ends the trial; its return carries -1 for terminal_duration s."""
+def test_failure_ends_the_trial_early():
+    """Over-rotation ends the trial before its duration; the terminal value of the
+    boundary rule is -tau (1 - e^{-T/tau})."""
     cfg = cfg_of({"policy": {"method": "value-gradient", "c": 0.0},
                   "trial": {"x0": [0.0, 30.0], "duration": 5.0}})
     r = run_batch(cfg, [np.random.SeedSequence(0)])[0]
     assert r.trials["terminated"][0]
     assert r.trials["duration"][0] < 5.0
-    # the failure adds -1 * 1 s to the return and V_term e^{-T/tau} to the discounted one
     su = loop.setup(cfg)
     np.testing.assert_allclose(su.V_term, -(1 - np.exp(-1.0)))
 

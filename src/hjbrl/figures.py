@@ -857,16 +857,24 @@ def _write_gif(fig: Any, path: Path, frames: np.ndarray, update: Callable[[int],
     return path
 
 
+def _gif_run(results_dir: Path, name: str, task: str, prefer: list[str]) -> tuple:
+    """(spec, run, greedy trajectory from the bottom) of the best run of the first condition
+    in ``prefer`` that the results have, for an animation of ``task``."""
+    spec = read_spec(results_dir)
+    runs = _runs_of(results_dir, spec, name, prefer)
+    if runs[0].cfg.task.name != task:
+        raise FigureError(f"{name} needs {task} runs; {runs[0].condition} in "
+                          f"{results_dir} is {runs[0].cfg.task.name}")
+    run, traj = _best(runs, BOTTOM[task])
+    return spec, run, traj
+
+
 def gif_pendulum(results_dir: Path, out_dir: Path, fmt: str = "png") -> list[Path]:
     """An animated GIF of a greedy pendulum swing-up from (pi, 0) (vg-exact, else
     vg-learned). ``fmt`` is ignored: animations are GIFs."""
     results_dir = Path(results_dir)
-    spec = read_spec(results_dir)
-    runs = _runs_of(results_dir, spec, "gif-pendulum", ["vg-exact", "vg-learned"])
-    if runs[0].cfg.task.name != "pendulum":
-        raise FigureError(f"gif-pendulum needs pendulum runs; {runs[0].condition} in "
-                          f"{results_dir} is {runs[0].cfg.task.name}")
-    run, traj = _best(runs, BOTTOM["pendulum"])
+    spec, run, traj = _gif_run(results_dir, "gif-pendulum", "pendulum",
+                               ["vg-exact", "vg-learned"])
     X, U, t = traj["x"], traj["u"], traj["t"]
     u_max = float(make_task("pendulum", **run.cfg.task.params).u_max[0])
     fig = _figure(3.6, 4.0)
@@ -914,12 +922,8 @@ def gif_cartpole(results_dir: Path, out_dir: Path, fmt: str = "png") -> list[Pat
     from matplotlib.patches import Rectangle
 
     results_dir = Path(results_dir)
-    spec = read_spec(results_dir)
-    runs = _runs_of(results_dir, spec, "gif-cartpole", ["vg-learned", "vg-exact"])
-    if runs[0].cfg.task.name != "cartpole":
-        raise FigureError(f"gif-cartpole needs cart-pole runs; {runs[0].condition} in "
-                          f"{results_dir} is {runs[0].cfg.task.name}")
-    run, traj = _best(runs, BOTTOM["cartpole"])
+    spec, run, traj = _gif_run(results_dir, "gif-cartpole", "cartpole",
+                               ["vg-learned", "vg-exact"])
     task = make_task("cartpole", **run.cfg.task.params)
     X, U, t = traj["x"], traj["u"], traj["t"]
     x_max, L, u_max = task.params.x_max, 2.0 * task.params.l, float(task.u_max[0])

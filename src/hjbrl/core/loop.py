@@ -24,7 +24,6 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from typing import Any
 
 import numpy as np
 
@@ -613,8 +612,3 @@ def evaluate(cfg: RunConfig, params: dict[str, np.ndarray], x0: np.ndarray
             break
     return {"return": ret, "discounted_return": disc, "t_up": t_up,
             "success": t_up > cfg.trial.success_time}
-
-
-def params_of(result: RunResult) -> dict[str, Any]:
-    """The final parameters of a run (for :func:`rollout` and :func:`evaluate`)."""
-    return result.params
