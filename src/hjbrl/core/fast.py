@@ -120,6 +120,54 @@ def _njit(**kw):
 
 
 # ---------------------------------------------------------------------------------------
+# borrowed arrays: no reference counting inside a kernel
+#
+# A compiled function increments and decrements the reference count of each array it is
+# given (an atomic operation on the array's memory record) on entry and exit. The step of
+# a trial calls about twenty helpers on some thirty arrays (the features F are a tuple of
+# eight), so these counts cost about as much as the arithmetic: ~0.9 of the ~2 us of a
+# pendulum step, measured with perf (docs/DEVIATIONS.md, "Speed"). The kernels therefore
+# run on *borrowed* views: the same data, shape and strides with no memory record, whose
+# counts are no-ops. A view is valid only while its owner is alive: the kernels borrow
+# only their arguments (in the entry functions _trial_entry etc.), which the Python
+# caller holds for the whole call, and take their scratch arrays from a workspace the
+# caller allocates (_workspace), never from an allocation inside the kernel.
+# ---------------------------------------------------------------------------------------
+
+
+def _borrow_value(context, builder, ty, value):
+    """LLVM: ``value`` of type ``ty`` with every array in it (recursively through tuples)
+    replaced by a view with no memory record."""
+    if isinstance(ty, numba.types.Array):
+        src = context.make_array(ty)(context, builder, value=value)
+        out = context.make_array(ty)(context, builder)
+        populate_array(out, data=src.data, shape=src.shape, strides=src.strides,
+                       itemsize=src.itemsize, meminfo=None)
+        return out._getvalue()
+    if isinstance(ty, numba.types.BaseTuple):
+        for i, t in enumerate(ty):
+            item = _borrow_value(context, builder, t, builder.extract_value(value, i))
+            value = builder.insert_value(value, item, i)
+    return value
+
+
+if _NUMBA:
+    from numba.extending import intrinsic
+    from numba.np.arrayobj import populate_array
+
+    @intrinsic
+    def _borrow(typingctx, value):
+        """``value`` (an array, or a tuple of arrays, tuples and scalars) with its arrays
+        borrowed: see above. Only for arrays whose owner outlives the use."""
+        def codegen(context, builder, signature, args):
+            return _borrow_value(context, builder, value, args[0])
+        return value(value), codegen
+else:  # pragma: no cover - the kernels run as plain Python, on the arrays themselves
+    def _borrow(value):
+        return value
+
+
+# ---------------------------------------------------------------------------------------
 # tasks: f(x, u) (Eq. 1), the input gain df/du, rewards and trial rules, as tasks.py
 # ---------------------------------------------------------------------------------------
 
@@ -687,6 +735,33 @@ def fold(Wt, E, C, D):
 
 
 @_njit()
+def _workspace(n, m, vgi, agi, mgi, M):
+    """The scratch arrays of a continuous kernel (_trial, _trial_plain), allocated once per
+    run by the caller so that the kernel can borrow them: x, x(t + dt), the noise n, u,
+    RK4's five, x_dot, dV/dx and a second gradient, the gain (n, m), the ring buffer of
+    past states (M, n), the value's features at x(t), x(t + dt) and x(t + dt - Delta-t),
+    Eq. 12's two scratch rows, the actor's and the model's features, the model's input
+    (x, u) and output."""
+    D = vgi.shape[1]
+    fv = net_alloc(vgi)
+    Lo = fv[3].shape[0]
+    return (np.empty(n), np.empty(n), np.empty(m), np.empty(m),
+            np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n),
+            np.empty(n), np.empty(D), np.empty(D), np.empty((n, m)), np.empty((M, n)),
+            fv, net_alloc(vgi), net_alloc(vgi), np.empty(Lo), np.empty(Lo),
+            net_alloc(agi), net_alloc(mgi), np.empty(mgi.shape[1]), np.empty(n))
+
+
+@_njit()
+def _discrete_workspace(n, boxes):
+    """The scratch arrays of _trial_discrete: x, x(t + dt), u, RK4's five, the two traces
+    and the visited flags and list of the boxes."""
+    return (np.empty(n), np.empty(n), np.empty(1), np.empty(n), np.empty(n), np.empty(n),
+            np.empty(n), np.empty(n), np.empty(boxes), np.empty(boxes),
+            np.empty(boxes, dtype=np.bool_), np.empty(boxes, dtype=np.int64))
+
+
+@_njit()
 def _frozen_period(vw, ve, C, D, V, VE, F, k, ret, disc, sc):
     """The frozen terminal period after a failure (trial.terminal = "frozen"): n_term steps
     at the failed state x with r = the terminal reward, in which only the value learns
@@ -811,11 +886,12 @@ def _learn_policy(vg, learned, sc, delta, nz, fa, aw, x, x1, u, z, fm, fhat, mw,
 
 @_njit()
 def _trial(task, tp, reward, method, learned, sc, u_max, x0, n0, noise,
-           vw, ve, vgi, vgf, vcen, aw, agi, agf, acen, mw, mgi, mgf, mcen):
+           vw, ve, vgi, vgf, vcen, aw, agi, agf, acen, mw, mgi, mgf, mcen, ws):
     """Learn one trial of one run from x(0) = x0, n(0) = n0 with the white noise ``noise``
     (steps, m), updating the weights in place: ``vw`` (K,) value, ``aw`` (m, K_A) actor
     (one row per action), ``mw`` (n, K_M) model (one row per state derivative, over
-    (x, u) with u the last input); ``ve`` (K,) is scratch for the trace.
+    (x, u) with u the last input); ``ve`` (K,) is scratch for the trace, ``ws`` the
+    workspace (_workspace). Called through _trial_entry, on borrowed arrays.
 
     Returns (steps, t_up, return, discounted return, duration, terminated, bad, diverged)
     as loop.run_batch books them: steps and duration count the physics steps (to the
@@ -836,23 +912,14 @@ def _trial(task, tp, reward, method, learned, sc, u_max, x0, n0, noise,
     ends_at_failure = boundary or n_term == 0  # else: the frozen terminal period
     YES, NO = steps >= 0, steps < 0  # run-time flags: a literal would compile another variant
 
-    # state of the trial
-    x = x0.copy()
-    x1 = np.empty(n)
-    nz = n0.copy()
-    u = np.empty(m)
-    k1, k2, k3, k4, tmp = np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n)
-    dVdx, dVEdx = np.empty(vgi.shape[1]), np.empty(vgi.shape[1])
-    gain = np.empty((n, m))
-    # value network: features at x(t) and x(t + dt), the lazy trace (e = D E, w = W + C E)
-    fv, fv1 = net_alloc(vgi), net_alloc(vgi)
+    # state of the trial; value network: features at x(t) and x(t + dt), the lazy trace
+    # (e = D E, w = W + C E); actor / model networks: features, the model's input and output
+    x, x1, nz, u, k1, k2, k3, k4, tmp, _, dVdx, dVEdx, gain, _, fv, fv1, _, _, _, fa, fm, z, \
+        fhat = ws
+    x[:] = x0
+    nz[:] = n0
     ve[:] = 0.0
     Dsc, C = 1.0, 0.0
-    # actor / model networks
-    fa = net_alloc(agi)
-    fm = net_alloc(mgi)
-    z = np.empty(mgi.shape[1])
-    fhat = np.empty(n)
 
     net_features(vgi, vgf, vcen, x, fv, deriv)
     V, _ = net_read_lazy(vw, ve, C, fv, dVdx, dVEdx, deriv, NO)  # V(x(0)), Eq. 32
@@ -934,9 +1001,10 @@ def _trial(task, tp, reward, method, learned, sc, u_max, x0, n0, noise,
 
 @_njit()
 def _trial_plain(task, tp, reward, method, learned, rule, M, sc, u_max, x0, n0, noise,
-                 vw, vgi, vgf, vcen, aw, agi, agf, acen, mw, mgi, mgf, mcen):
+                 vw, vgi, vgf, vcen, aw, agi, agf, acen, mw, mgi, mgf, mcen, ws):
     """One trial as :func:`_trial` (its arguments, with the rule code and M = euler_dt / dt
-    after ``learned`` and without the trace's scratch; its returns) for the value rules
+    after ``learned`` and without the trace's scratch; its returns; called through
+    _trial_plain_entry) for the value rules
     without a trace (``rule``, RULE_CODES): TD(0) (Eq. 15) and the
     residual gradient (Eq. 14) with the backward-Euler TD error over Delta-t = M dt
     (Eq. 13), the symmetric rule (Eq. 12 with the TD error of Eq. 10), and Eq. 17 with
@@ -963,27 +1031,18 @@ def _trial_plain(task, tp, reward, method, learned, rule, M, sc, u_max, x0, n0, 
     Dt = M * dt  # the Delta-t of Eq. 13-15
     NO = steps < 0  # a run-time flag: a literal would compile another variant
 
-    # state of the trial
-    x = x0.copy()
-    x1 = np.empty(n)
-    nz = n0.copy()
-    u = np.zeros(m)
-    k1, k2, k3, k4, tmp = np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n)
-    x_dot = np.zeros(n)
-    dVdx, scratch = np.empty(D), np.empty(D)
-    gain = np.empty((n, m))
-    # ring buffer of the past states (loop._Batch.hist): slot j holds the latest x(i dt)
-    # with i = j mod M, so x(t + dt - Delta-t) is read from slot (k + 1) mod M at step k
-    hist = np.zeros((M, n))
+    # state of the trial; the ring buffer of the past states (loop._Batch.hist): slot j
+    # holds the latest x(i dt) with i = j mod M, so x(t + dt - Delta-t) is read from slot
+    # (k + 1) mod M at step k; value network: features at x(t), x(t + dt),
+    # x(t + dt - Delta-t), Eq. 12's scratch; actor / model networks
+    x, x1, nz, u, k1, k2, k3, k4, tmp, x_dot, dVdx, scratch, gain, hist, fv, fv1, fp, P, \
+        BOD, fa, fm, z, fhat = ws
+    x[:] = x0
+    nz[:] = n0
+    u[:] = 0.0
+    x_dot[:] = 0.0
+    hist[:, :] = 0.0
     hist[0] = x0
-    # value network: features at x(t), x(t + dt), x(t + dt - Delta-t); Eq. 12's scratch
-    fv, fv1, fp = net_alloc(vgi), net_alloc(vgi), net_alloc(vgi)
-    P, BOD = np.empty(fv[3].shape[0]), np.empty(fv[3].shape[0])
-    # actor / model networks
-    fa = net_alloc(agi)
-    fm = net_alloc(mgi)
-    z = np.empty(mgi.shape[1])
-    fhat = np.empty(n)
 
     net_features(vgi, vgf, vcen, x, fv, deriv)
     k = 0  # steps of the trial, the terminal period included
@@ -1110,11 +1169,12 @@ def box_index(nb, low, high, periodic, x):
 
 @_njit()
 def _trial_discrete(task, tp, reward, sc, dsc, nb, low, high, periodic, u_max, x0, noise,
-                    pv, pa):
+                    pv, pa, ws):
     """One trial of the discrete actor-critic (Barto, Sutton & Anderson 1983; Fig. 4A), as
     loop._step_discrete, updating the tables in place: ``pv`` the critic's (ACE) values p(s),
     ``pa`` the actor's (ASE) preferences w(s), one per box. ``dsc`` = (gamma, lam, eta,
-    eta_A, noise, p_term); returns as :func:`_trial`.
+    eta_A, noise, p_term), ``ws`` the workspace (_discrete_workspace); returns as
+    :func:`_trial`. Called through _trial_discrete_entry, on borrowed arrays.
 
     Each step: ``y = sign(w[s] + noise N)``, u = u_max y; ``rhat = r + gamma p(s') - p(s)``
     (at a failure under the boundary rule p(s') = p_term, the per-step value of the terminal
@@ -1131,12 +1191,11 @@ def _trial_discrete(task, tp, reward, sc, dsc, nb, low, high, periodic, u_max, x
     r_term, n_term = sc[S_TERM_R], int(sc[S_N_TERM])
     boundary = sc[S_BOUNDARY] != 0.0
     ends_at_failure = boundary or n_term == 0  # else: the frozen terminal period
-    x, x1 = x0.copy(), np.empty(n)
-    u = np.empty(1)
-    k1, k2, k3, k4, tmp = np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n)
-    xbar, e = np.zeros(pv.shape[0]), np.zeros(pv.shape[0])  # the ACE and ASE traces
-    seen = np.zeros(pv.shape[0], dtype=np.bool_)
-    visited = np.empty(pv.shape[0], dtype=np.int64)
+    x, x1, u, k1, k2, k3, k4, tmp, xbar, e, seen, visited = ws  # xbar, e: the ACE, ASE traces
+    x[:] = x0
+    xbar[:] = 0.0
+    e[:] = 0.0
+    seen[:] = False
     n_seen = 0
 
     s = box_index(nb, low, high, periodic, x)
@@ -1206,6 +1265,24 @@ def _trial_discrete(task, tp, reward, sc, dsc, nb, low, high, periodic, u_max, x
     phys = fail_k if terminated else k
     diverged = _out_of_range(pv, sc[S_LIMIT]) or _out_of_range(pa, sc[S_LIMIT])
     return phys, t_up, ret, disc, phys * dt, terminated, bad, diverged
+
+
+@_njit()
+def _trial_entry(*args):
+    """_trial(*args) on borrowed arrays (see _borrow): the caller owns them for the call."""
+    return _trial(*_borrow(args))
+
+
+@_njit()
+def _trial_plain_entry(*args):
+    """_trial_plain(*args) on borrowed arrays."""
+    return _trial_plain(*_borrow(args))
+
+
+@_njit()
+def _trial_discrete_entry(*args):
+    """_trial_discrete(*args) on borrowed arrays."""
+    return _trial_discrete(*_borrow(args))
 
 
 # ---------------------------------------------------------------------------------------
@@ -1331,16 +1408,19 @@ def _continuous(su, kind: str):
     w = np.zeros(su.value_grid.K)
     aw = np.zeros((task.m, su.actor_grid.K if ac else 1))  # the actor, one row per action
     mw = np.zeros((task.n, su.model_grid.K if learned else 1))  # the model, one row per x_i
+    ws = _workspace(task.n, task.m, vg[0], ag[0], mg[0], su.euler_m)
     if kind == "trace":
         trace = np.zeros(su.value_grid.K)
 
         def trial(x0, n0, noise):
-            return _trial(*head, *tail, x0, n0, noise, w, trace, *vg, aw, *ag, mw, *mg)
+            return _trial_entry(*head, *tail, x0, n0, noise, w, trace, *vg, aw, *ag, mw, *mg,
+                                ws)
     else:
         rule = (RULE_CODES[cfg.value.rule], su.euler_m)
 
         def trial(x0, n0, noise):
-            return _trial_plain(*head, *rule, *tail, x0, n0, noise, w, *vg, aw, *ag, mw, *mg)
+            return _trial_plain_entry(*head, *rule, *tail, x0, n0, noise, w, *vg, aw, *ag, mw,
+                                      *mg, ws)
 
     def params():
         out = {"value": w}
@@ -1365,8 +1445,10 @@ def _discrete(su, kind: str):
             np.array(high, dtype=float), np.array(periodic, dtype=np.bool_),
             np.asarray(task.u_max, float))
 
+    ws = _discrete_workspace(task.n, pv.shape[0])
+
     def trial(x0, n0, noise):
-        return _trial_discrete(*args, x0, noise, pv, pa)
+        return _trial_discrete_entry(*args, x0, noise, pv, pa, ws)
 
     return trial, lambda: {"value": pv, "actor": pa}
 
