@@ -379,6 +379,41 @@ def test_truncated_learner_matches_dense_over_a_full_trial(task, method):
             np.testing.assert_allclose(a.params[k], b.params[k], rtol=0, atol=tol * scale)
 
 
+@pytest.mark.parametrize("method, value, entry, kernel", [
+    ("value-gradient", {}, "_trial_entry", "_trial"),
+    ("actor-critic", {"rule": "symmetric"}, "_trial_plain_entry", "_trial_plain"),
+    ("discrete-ac", {}, "_trial_discrete_entry", "_trial_discrete"),
+])
+def test_borrowed_kernels_give_the_same_bits(monkeypatch, method, value, entry, kernel):
+    """The kernels run on borrowed arrays (fast._borrow): the same bits as on the arrays."""
+    cfg = _cfg("pendulum", method, trial={"duration": 3.0}, stop={"max_trials": 3},
+               value=value)
+    borrowed = fast.run_batch(cfg, _seeds(3))
+    compiled = getattr(fast, kernel)
+    monkeypatch.setattr(fast, entry, lambda *args: compiled(*args))
+    plain = fast.run_batch(cfg, _seeds(3))
+    for a, b in zip(borrowed, plain, strict=True):
+        for col in loop.TRIAL_COLUMNS:
+            assert np.array_equal(a.trials[col], b.trials[col])
+        for k in a.params:
+            assert np.array_equal(a.params[k], b.params[k])
+
+
+def test_borrow_is_a_view_of_the_same_data():
+    import numba
+
+    @numba.njit
+    def write_through(a, pair):
+        b, (c, k) = fast._borrow(a), fast._borrow(pair)
+        b[0] = 5.0
+        c[1, 2] = 7.0
+        return b.shape[0] + c.shape[0] + k, b[1] + c[0, 0]
+
+    a, c = np.arange(3.0), np.ones((2, 3))
+    assert write_through(a, (c, 10)) == (15, 2.0)
+    assert a[0] == 5.0 and c[1, 2] == 7.0
+
+
 def test_supports():
     assert fast.supports(_cfg("pendulum"))
     assert fast.supports(_cfg("cartpole", "actor-critic"))

@@ -899,7 +899,6 @@ def _trial(task, tp, reward, method, learned, sc, u_max, x0, n0, noise,
     diverged: a weight not finite or above loop.DIVERGENCE_LIMIT.
     """
     dt, tau = sc[S_DT], sc[S_TAU]
-    n, m = x0.shape[0], n0.shape[0]
     steps = noise.shape[0]
     vg = method == 0
     deriv = vg  # the value gradient is needed by the value-gradient policy only
@@ -1016,7 +1015,6 @@ def _trial_plain(task, tp, reward, method, learned, rule, M, sc, u_max, x0, n0, 
     and no physics.
     """
     dt, tau, eta = sc[S_DT], sc[S_TAU], sc[S_ETA]
-    n, m = x0.shape[0], n0.shape[0]
     D = vgi.shape[1]
     steps = noise.shape[0]
     vg = method == 0
@@ -1186,7 +1184,6 @@ def _trial_discrete(task, tp, reward, sc, dsc, nb, low, high, periodic, u_max, x
     """
     dt, tau = sc[S_DT], sc[S_TAU]
     gamma, lam, eta, eta_a, sd, p_term = dsc[0], dsc[1], dsc[2], dsc[3], dsc[4], dsc[5]
-    n = x0.shape[0]
     steps = noise.shape[0]
     r_term, n_term = sc[S_TERM_R], int(sc[S_N_TERM])
     boundary = sc[S_BOUNDARY] != 0.0
