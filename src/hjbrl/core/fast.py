@@ -966,8 +966,9 @@ def _trial(task, tp, reward, method, learned, sc, u_max, x0, n0, noise,
         if deriv:
             for i in range(dVdx.shape[0]):
                 dVdx[i] += step_w * dVEdx[i]
-        _learn_policy(vg, learned, sc, delta, nz, fa, aw, x, x1, u, z, fm, fhat, mw, mgi, mgf,
-                      mcen)
+        if not vg or learned:  # the value-gradient policy with the exact gain has no weights
+            _learn_policy(vg, learned, sc, delta, nz, fa, aw, x, x1, u, z, fm, fhat, mw, mgi,
+                          mgf, mcen)
 
         # bookkeeping (loop.run_batch)
         t_start = k * dt
@@ -1109,7 +1110,7 @@ def _trial_plain(task, tp, reward, method, learned, rule, M, sc, u_max, x0, n0, 
         else:  # Eq. 12: w_dot = eta delta [b(x) / tau - (db/dx) x_dot]
             net_outer_deriv(fv, x_dot, P, BOD)
             net_add_symmetric(vw, fv, eta * delta, dt, tau, x_dot[D - 1], BOD)
-        if live:  # the policy and the model learn only from real transitions
+        if live and (not vg or learned):  # only from real transitions; the exact gain: none
             _learn_policy(vg, learned, sc, delta, nz, fa, aw, x, x1, u, z, fm, fhat, mw, mgi,
                           mgf, mcen)
 
