@@ -149,3 +149,21 @@ def test_a_run_without_run_json_is_not_finished(tmp_path):
     assert list(results.finished_runs(tmp_path, ["a"])) == [("a", 0)]
     (results.run_dir(tmp_path, "a", 0) / "run.json").unlink()
     assert results.finished_runs(tmp_path, ["a"]) == {}
+
+
+def test_trials_csv_is_csv_text_of_the_trial_rows():
+    rng = np.random.default_rng(0)
+    n = 7
+    trials = {"trial": np.arange(1, n + 1), "t_up": rng.random(n) * 20,
+              "return": np.r_[rng.standard_normal(n - 2), np.nan, -0.0],
+              "discounted_return": rng.standard_normal(n) * 1e-12,
+              "duration": np.full(n, 20.0), "steps": rng.integers(0, 1000, n),
+              "terminated": rng.random(n) < 0.5, "success": np.zeros(n, dtype=bool)}
+    for condition in ("vg-exact", "a,b \"quoted\""):
+        expected = results.csv_text(results.TRIALS_COLUMNS,
+                                    results.trial_rows(condition, 3, trials))
+        assert results.trials_csv(condition, 3, trials) == expected
+    empty = {k: v[:0] for k, v in trials.items()}
+    assert results.trials_csv("c", 0, empty) == ",".join(results.TRIALS_COLUMNS) + "\n"
+    with pytest.raises(ValueError, match="lack columns"):
+        results.trials_csv("c", 0, {"trial": [1]})

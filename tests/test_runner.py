@@ -205,7 +205,8 @@ def test_progress_reaches_the_parent_from_worker_processes(tiny_spec, tmp_path):
     rec = Recorder()
     report = _run(tiny_spec, tmp_path, workers=2, reporter=rec, batch_size=2)
     n_trials = len(results.read_csv(report.exp_dir / "trials.csv"))
-    assert len(rec.trials) == n_trials
+    assert len({(b, r) for b, r, _, _ in rec.trials}) == 8  # every run's first trial
+    assert len(rec.trials) <= n_trials  # then at most one per PROGRESS_EVERY_S
     assert rec.started == rec.finished == 1 and len(rec.batches) == 4
     assert all(trials >= 1 and 0 <= successes <= trials for _, _, trials, successes in rec.trials)
 
@@ -246,7 +247,8 @@ def test_evaluate_writes_eval_csv_deterministically(tiny_spec, tmp_path):
 
 
 def test_default_batches_follow_the_backend(tiny_spec):
-    """The fast path gets small batches (load balance); numpy keeps lockstep batches."""
+    """The fast path gets one-run batches (load balance); numpy keeps lockstep batches.
+    The batches with the most possible work come first."""
     from hjbrl.core import loop
 
     s = spec.load(str(tiny_spec))
@@ -254,4 +256,29 @@ def test_default_batches_follow_the_backend(tiny_spec):
     batches = runner.make_batches(runs, s.root_seed, 2)
     for b in batches:
         fast = loop.backend_for(b.config) == "fast"
-        assert len(b.seeds) == (2 if fast else 8)
+        assert len(b.seeds) == (1 if fast else 8)
+    assert [b.index for b in batches] == list(range(len(batches)))
+    work = [runner._work_bound(b.config) * len(b.seeds) for b in batches]
+    assert work == sorted(work, reverse=True)
+    longer = s.conditions[-1].name  # a condition with more trials goes first
+    s2 = spec.loads(tiny_spec.read_text(), sets=[f"conditions.{longer}.stop.max_trials=99"])
+    first = runner.make_batches(runner.plan(s2, seeds=2), s2.root_seed, 2)[0]
+    assert first.condition == longer
+
+
+@pytest.mark.parametrize("every, per_run", [(0.0, "trials"), (3600.0, "first")])
+def test_progress_messages_are_throttled(tiny_spec, monkeypatch, every, per_run):
+    class Sink(list):
+        put = list.append
+
+    s = spec.load(str(tiny_spec))
+    (batch,) = runner.make_batches(runner.plan(s, only=["vg-exact"]), s.root_seed, 1,
+                                   batch_size=2)
+    sink = Sink()
+    monkeypatch.setattr(runner, "_QUEUE", sink)
+    monkeypatch.setattr(runner, "PROGRESS_EVERY_S", every)
+    outcomes = runner.run_job(batch)
+    if per_run == "trials":
+        assert len(sink) == sum(len(o.trials["trial"]) for o in outcomes)
+    else:
+        assert [(run, trials) for _, run, trials, _ in sink] == [(0, 1), (1, 1)]

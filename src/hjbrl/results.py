@@ -237,13 +237,33 @@ def trial_rows(condition: str, seed: int, trials: Mapping[str, Any]) -> list[dic
     return out
 
 
+def trials_csv(condition: str, seed: int, trials: Mapping[str, Any]) -> str:
+    """``csv_text(TRIALS_COLUMNS, trial_rows(condition, seed, trials))``, the same text,
+    formatted column by column (a run has thousands of trials: the parent writes every
+    run, so this is its main work while the workers learn)."""
+    missing = [c for c in TRIAL_COLUMNS if c not in trials]
+    if missing:
+        raise ValueError(f"the run's trials lack columns {missing}")
+    prefix = csv_text(("condition", "seed"), [{"condition": condition, "seed": seed}],
+                      header=False)[:-1]
+    cells = []
+    for c in TRIAL_COLUMNS:
+        arr = np.asarray(trials[c])
+        values = arr.tolist()  # Python bool / int / float, as .item()
+        cells.append(list(map(repr, values)) if arr.dtype.kind == "f"  # as format_value
+                     else [format_value(v) for v in values])
+    if len({len(col) for col in cells}) > 1:
+        raise ValueError("the run's trial columns differ in length")
+    lines = [",".join((prefix, *row)) for row in zip(*cells, strict=True)]
+    return ",".join(TRIALS_COLUMNS) + "\n" + "".join(line + "\n" for line in lines)
+
+
 def write_run(exp_dir: Path, record: RunRecord, trials: Mapping[str, Any] | None = None,
               params: Mapping[str, Any] | None = None) -> None:
     """Write a run's folder; ``run.json`` last, so its presence means the rest is there."""
     d = run_dir(exp_dir, record.condition, record.seed)
     if trials is not None:
-        write_atomic(d / TRIALS_FILE, csv_text(TRIALS_COLUMNS,
-                                               trial_rows(record.condition, record.seed, trials)))
+        write_atomic(d / TRIALS_FILE, trials_csv(record.condition, record.seed, trials))
     if params is not None:
         write_atomic(d / PARAMS_FILE, npz_bytes(params))
     write_atomic(d / RUN_FILE, json.dumps(record.__dict__, indent=1, allow_nan=True) + "\n")

@@ -111,13 +111,17 @@ class Batch:
 
 def make_batches(runs: Sequence[Run], root_seed: int, workers: int,
                  batch_size: int | None = None, core: str | None = None) -> list[Batch]:
-    """Group runs by condition into batches of at most ``batch_size`` runs.
+    """Group runs by condition into batches of at most ``batch_size`` runs, in the order
+    the workers should take them.
 
-    The default depends on the backend (:func:`hjbrl.core.loop.backend_for`): the numpy
-    reference gains from learning many runs in lockstep, so its batches are as large as
-    possible while still giving every worker a batch; the compiled fast path learns run
-    after run anyway, so its batches are small (a condition split in ``2 * workers``) and
-    the workers stay busy to the end. Results do not depend on the grouping.
+    The default size depends on the backend (:func:`hjbrl.core.loop.backend_for`): the
+    numpy reference gains from learning many runs in lockstep, so its batches are as large
+    as possible while still giving every worker a batch; the compiled fast path learns run
+    after run anyway, so each of its batches is one run. The batches are ordered by their
+    longest possible work first (max_trials x steps per trial x runs; stable, so a spec's
+    condition order breaks ties): with one-run batches the workers then stay busy to the
+    end, the last runs to start being the short ones. Results do not depend on the
+    grouping or the order.
     """
     from hjbrl.core import loop
 
@@ -125,22 +129,26 @@ def make_batches(runs: Sequence[Run], root_seed: int, workers: int,
     by_condition: dict[str, list[Run]] = {}
     for run in runs:
         by_condition.setdefault(run.condition, []).append(run)
-    batches: list[Batch] = []
+    chunks: list[tuple[str, list[Run]]] = []
     for condition, group in by_condition.items():
         size = batch_size
         if size is None:
             if loop.backend_for(group[0].config) == "fast":
-                size = max(1, math.ceil(len(group) / (2 * workers)))
+                size = 1
             else:
                 size = max(1, math.ceil(len(runs) / workers))
-        for i in range(0, len(group), size):
-            chunk = group[i:i + size]
-            batches.append(Batch(
-                index=len(batches), condition=condition, config=chunk[0].config,
-                seeds=tuple(r.seed for r in chunk),
-                entropy=tuple(seed_entropy(root_seed, condition, r.seed) for r in chunk),
-                core=core or DEFAULT_CORE))
-    return batches
+        chunks.extend((condition, group[i:i + size]) for i in range(0, len(group), size))
+    chunks.sort(key=lambda c: -_work_bound(c[1][0].config) * len(c[1]))
+    return [Batch(index=i, condition=condition, config=chunk[0].config,
+                  seeds=tuple(r.seed for r in chunk),
+                  entropy=tuple(seed_entropy(root_seed, condition, r.seed) for r in chunk),
+                  core=core or DEFAULT_CORE)
+            for i, (condition, chunk) in enumerate(chunks)]
+
+
+def _work_bound(cfg: Any) -> float:
+    """The most control steps a run of ``cfg`` can take: max_trials x duration / dt."""
+    return cfg.stop.max_trials * cfg.trial.duration / cfg.trial.dt
 
 
 # ---------------------------------------------------------------------------------------
@@ -175,6 +183,7 @@ class Outcome:
 
 
 _QUEUE: Any = None  # a worker's progress queue (set by _init_worker)
+PROGRESS_EVERY_S = 0.2  # a run's progress reaches the parent at most this often
 
 
 def _init_worker(queue: Any) -> None:
@@ -190,10 +199,14 @@ def run_job(batch: Batch) -> list[Outcome]:
     seqs = [np.random.SeedSequence(list(e)) for e in batch.entropy]
     start = time.perf_counter()
     last = [start] * len(seqs)
+    sent = [-math.inf] * len(seqs)
 
     def progress(i: int, trials: int, successes: int, offset: int = 0) -> None:
-        last[offset + i] = time.perf_counter()
-        if queue is not None:
+        # every run's first trial, then at most one message per PROGRESS_EVERY_S: a message
+        # per trial would cost the parent (and so the other workers' core) real CPU time
+        now = last[offset + i] = time.perf_counter()
+        if queue is not None and now - sent[offset + i] >= PROGRESS_EVERY_S:
+            sent[offset + i] = now
             queue.put((batch.index, offset + i, trials, successes))
 
     try:
