@@ -282,3 +282,32 @@ def test_progress_messages_are_throttled(tiny_spec, monkeypatch, every, per_run)
         assert len(sink) == sum(len(o.trials["trial"]) for o in outcomes)
     else:
         assert [(run, trials) for _, run, trials, _ in sink] == [(0, 1), (1, 1)]
+
+
+def test_specs_run_together_give_the_bytes_of_specs_run_alone(tiny_spec, tmp_path):
+    """execute_all queues every spec's batches at once (longest possible work first)."""
+    s1 = spec.load(str(tiny_spec))
+    s2 = spec.loads(tiny_spec.read_text(), sets=["name=tiny2", "root_seed=8",
+                                                 "conditions.vg-exact.stop.max_trials=3"])
+    plans = [(s, runner.plan(s)) for s in (s1, s2)]
+    rec = Recorder()
+    together = list(runner.execute_all(plans, tmp_path / "together", workers=2,
+                                       reporter=rec))
+    assert sorted(r.name for r in together) == ["tiny", "tiny2"]
+    assert rec.started == 2 and rec.finished == 1 and len(rec.batches) == 16
+    for s, runs in plans:
+        alone = runner.execute(s, runs, tmp_path / "alone", workers=1)
+        assert result_files(alone.exp_dir) == result_files(tmp_path / "together" / s.name)
+    # one queue, longest possible work first: with one worker the batches finish in queue
+    # order, tiny2's vg-exact (3 trials) first, then the rest in spec order
+    class Order(Recorder):
+        def batch_done(self, batch, outcomes):
+            self.batches.append(batch)
+
+    order = Order()
+    list(runner.execute_all(plans, tmp_path / "order", workers=1, reporter=order))
+    got = [(b.spec, b.condition) for b in order.batches]
+    assert got[:2] == [("tiny2", "vg-exact")] * 2
+    assert got[2:] == [(s.name, c.name) for s in (s1, s2) for c in s.conditions
+                       for _ in range(2) if (s.name, c.name) != ("tiny2", "vg-exact")]
+    assert sorted(b.index for b in order.batches) == list(range(16))

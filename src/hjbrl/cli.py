@@ -256,20 +256,20 @@ def run(
     except runner.RunnerError as exc:
         _fail(exc)
     with stack:
-        for s, runs in plans:
-            reporter = runner.reporter_for(quiet, console)
-            try:
-                report = runner.execute(s, runs, out, workers=n_workers, executor=executor,
-                                        address=address, force=force, reporter=reporter,
-                                        argv=sys.argv, workers_pool=pool)
-            except runner.RunnerError as exc:
-                _fail(exc)
-            failures.extend((s.name, o) for o in report.failures)
-            if not quiet:
-                console.print(_summary_table(s.name, report.summary))
-                done = f", {report.skipped} already finished" if report.skipped else ""
-                console.print(f"{len(report.outcomes)} runs in {report.wall_s:.1f} s{done}; "
-                              f"results in {report.exp_dir}")
+        # every spec's batches in one queue (longest first); each spec's table as it ends
+        reports = stack.enter_context(contextlib.closing(runner.execute_all(
+            plans, out, workers=n_workers, executor=executor, address=address, force=force,
+            reporter=runner.reporter_for(quiet, console), argv=sys.argv, workers_pool=pool)))
+        try:
+            for rep in reports:
+                failures.extend((rep.name, o) for o in rep.failures)
+                if not quiet:
+                    console.print(_summary_table(rep.name, rep.summary))
+                    done = f", {rep.skipped} already finished" if rep.skipped else ""
+                    console.print(f"{len(rep.outcomes)} runs in {rep.wall_s:.1f} s"
+                                  f"{done}; results in {rep.exp_dir}")
+        except runner.RunnerError as exc:
+            _fail(exc)
     if failures:
         typer.echo(f"{len(failures)} run(s) failed or diverged:", err=True)
         for name, o in failures:

@@ -29,7 +29,7 @@ import threading
 import time
 import traceback
 from collections.abc import Callable, Iterator, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Protocol
 
@@ -107,6 +107,7 @@ class Batch:
     seeds: tuple[int, ...]
     entropy: tuple[tuple[int, ...], ...]
     core: str = DEFAULT_CORE
+    spec: str = ""  # the name of its spec (set by execute_all)
 
 
 def make_batches(runs: Sequence[Run], root_seed: int, workers: int,
@@ -350,33 +351,35 @@ class QuietReporter:
 
 
 class PlainReporter(QuietReporter):
-    """A few plain lines (stdout is not a terminal): the plan, each batch, the end."""
+    """A few plain lines (stdout is not a terminal): each spec's plan, each batch."""
 
     def __init__(self, write: Callable[[str], None]):
         self.write = write
-        self.total = self.done = 0
+        self.total: dict[str, int] = {}
+        self.done: dict[str, int] = {}
         self.t0 = time.perf_counter()
 
     def start(self, spec: Spec, batches: Sequence[Batch], skipped: int, workers: int,
               executor: str, exp_dir: Path) -> None:
-        self.total = sum(len(b.seeds) for b in batches)
-        self.t0 = time.perf_counter()
+        self.total[spec.name] = sum(len(b.seeds) for b in batches)
+        self.done[spec.name] = 0
         if not batches:
             self.write(f"{spec.name}: nothing to run, all {skipped} runs already finished "
                        f"-> {exp_dir}")
             return
         resumed = f", {skipped} already finished" if skipped else ""
-        self.write(f"{spec.name}: {self.total} runs in {len(batches)} batches on {workers} "
-                   f"{executor} workers{resumed} -> {exp_dir}")
+        self.write(f"{spec.name}: {self.total[spec.name]} runs in {len(batches)} batches on "
+                   f"{workers} {executor} workers{resumed} -> {exp_dir}")
 
     def batch_done(self, batch: Batch, outcomes: Sequence[Outcome]) -> None:
-        self.done += len(outcomes)
+        self.done[batch.spec] = self.done.get(batch.spec, 0) + len(outcomes)
         trials = sum(0 if o.trials is None else len(o.trials["trial"]) for o in outcomes)
         bad = [f"seed {o.seed} {o.status}" for o in outcomes if o.status != "done"]
         seeds = seed_range(batch.seeds)
         note = f" ({', '.join(bad)})" if bad else ""
-        self.write(f"  {self.done}/{self.total} runs  {batch.condition} seeds {seeds}: "
-                   f"{trials} trials{note}  [{time.perf_counter() - self.t0:.1f} s]")
+        self.write(f"  {batch.spec} {self.done[batch.spec]}/{self.total.get(batch.spec, 0)} "
+                   f"runs  {batch.condition} seeds {seeds}: {trials} trials{note}  "
+                   f"[{time.perf_counter() - self.t0:.1f} s]")
 
 
 def seed_range(seeds: Sequence[int]) -> str:
@@ -386,7 +389,7 @@ def seed_range(seeds: Sequence[int]) -> str:
 
 
 class RichReporter(QuietReporter):
-    """An overall bar (runs, trials) and a line per active run (condition, seed, trials,
+    """A bar per spec (runs, trials) and a line per active run (condition, seed, trials,
     successes)."""
 
     def __init__(self, console: Any):
@@ -406,11 +409,12 @@ class RichReporter(QuietReporter):
         self.batches: dict[int, Batch] = {}
         self.tasks: dict[tuple[int, int], Any] = {}
         self.trials: dict[tuple[int, int], int] = {}
-        self.overall: Any = None
+        self.overall: dict[str, Any] = {}  # a bar per spec
+        self.started = False
 
     def start(self, spec: Spec, batches: Sequence[Batch], skipped: int, workers: int,
               executor: str, exp_dir: Path) -> None:
-        self.batches = {b.index: b for b in batches}
+        self.batches.update({b.index: b for b in batches})
         total = sum(len(b.seeds) for b in batches)
         if not batches:
             self.console.print(f"[bold]{spec.name}[/]: nothing to run, all {skipped} runs "
@@ -419,9 +423,14 @@ class RichReporter(QuietReporter):
         resumed = f", {skipped} already finished" if skipped else ""
         self.console.print(f"[bold]{spec.name}[/]: {total} runs in {len(batches)} batches on "
                            f"{workers} {executor} workers{resumed} -> {exp_dir}")
-        self.overall = self.progress.add_task(f"{spec.name} runs", total=total,
-                                              info="0 trials")
-        self.progress.start()
+        self.overall[spec.name] = self.progress.add_task(f"{spec.name} runs", total=total,
+                                                         info="0 trials")
+        if not self.started:
+            self.started = True
+            self.progress.start()
+
+    def _spec_trials(self, name: str) -> int:
+        return sum(n for (b, _), n in self.trials.items() if self.batches[b].spec == name)
 
     def trial(self, batch: int, run: int, trials: int, successes: int) -> None:
         with self.lock:
@@ -436,7 +445,9 @@ class RichReporter(QuietReporter):
                                  info=f"{successes}/{stop.successes} successes")
             if successes >= stop.successes or trials >= stop.max_trials:
                 self._drop(key)
-            self.progress.update(self.overall, info=f"{sum(self.trials.values())} trials")
+            if b.spec in self.overall:
+                self.progress.update(self.overall[b.spec],
+                                     info=f"{self._spec_trials(b.spec)} trials")
 
     def _drop(self, key: tuple[int, int]) -> None:
         task = self.tasks.pop(key, None)
@@ -449,11 +460,13 @@ class RichReporter(QuietReporter):
                 self._drop((batch.index, i))
                 self.trials[(batch.index, i)] = (0 if o.trials is None
                                                  else len(o.trials["trial"]))
-            self.progress.update(self.overall, advance=len(outcomes),
-                                 info=f"{sum(self.trials.values())} trials")
+            if batch.spec in self.overall:
+                self.progress.update(self.overall[batch.spec], advance=len(outcomes),
+                                     info=f"{self._spec_trials(batch.spec)} trials")
 
     def finish(self) -> None:
-        if self.overall is not None:
+        if self.started:
+            self.started = False
             self.progress.stop()
 
 
@@ -515,32 +528,103 @@ def _now() -> str:
 
 @dataclass
 class Report:
-    """What :func:`execute` did."""
+    """What :func:`execute` did for one spec."""
 
     exp_dir: Path
     outcomes: list[Outcome] = field(default_factory=list)
     skipped: int = 0
     summary: list[dict[str, str]] = field(default_factory=list)
     wall_s: float = 0.0
+    name: str = ""  # the spec's
 
     @property
     def failures(self) -> list[Outcome]:
         return [o for o in self.outcomes if o.status != "done"]
 
 
-def execute(spec: Spec, runs: Sequence[Run], out: Path, *, workers: int = 1,
-            executor: str = "process", address: str | None = None, force: bool = False,
-            reporter: Reporter | None = None, argv: Sequence[str] = (),
-            batch_size: int | None = None, core: str | None = None,
-            workers_pool: Workers | None = None) -> Report:
-    """Run ``runs`` of ``spec`` into ``out/<spec.name>``, skipping finished ones.
+def execute(spec: Spec, runs: Sequence[Run], out: Path, **options: Any) -> Report:
+    """Run ``runs`` of ``spec`` into ``out/<spec.name>``, skipping finished ones: one spec of
+    :func:`execute_all` (its options)."""
+    (report,) = execute_all([(spec, runs)], out, **options)
+    return report
 
-    ``workers_pool``: workers already started (by the CLI, for all its specs); otherwise
-    this spec starts its own.
 
-    Files: the resolved spec and the manifest first, then each run's folder as its batch
-    comes back, then the combined CSVs and the final manifest. A failing or diverging run
-    is recorded and the sweep goes on.
+class _Job:
+    """One spec of an :func:`execute_all`: its folder, pending runs and batches, statuses."""
+
+    def __init__(self, spec: Spec, runs: Sequence[Run], out: Path, force: bool):
+        self.spec, self.force = spec, force
+        self.exp = check_out(out, spec, force)
+        self.names = [c.name for c in spec.conditions]
+        done = {} if force else results.finished_runs(self.exp, self.names)
+        self.pending = [r for r in runs if (r.condition, r.seed) not in done]
+        self.report = Report(exp_dir=self.exp, skipped=len(runs) - len(self.pending),
+                             name=spec.name)
+        self.batches: list[Batch] = []
+        self.remaining = 0
+        self.closed = False
+        self.manifest: dict[str, Any] = {}
+        self.statuses: dict[tuple[str, int], str] = {}
+        self.t0 = 0.0
+
+    def open(self, argv: Sequence[str], workers: int, executor: str) -> None:
+        """The folder, the resolved spec and the first manifest (every run pending)."""
+        if self.force and self.exp.exists():
+            shutil.rmtree(self.exp)
+        self.exp.mkdir(parents=True, exist_ok=True)
+        results.remove_stale_temps(self.exp)
+        results.write_atomic(self.exp / results.SPEC_FILE, self.spec.resolved_yaml())
+        started, self.t0 = _now(), time.perf_counter()
+        self.manifest = results.manifest(self.spec, argv=argv, started=started,
+                                         workers=workers, executor=executor)
+        self.statuses = {(r.condition, r.seed): "pending" for r in self.pending}
+        self.remaining = len(self.batches)
+        results.write_manifest(self.exp, {**self.manifest,
+                                          "runs": _run_statuses(self.exp, self.names,
+                                                                self.statuses)})
+
+    def record(self, outcomes: Sequence[Outcome]) -> None:
+        """A finished batch: each run's folder."""
+        for o in outcomes:
+            results.write_run(self.exp, o.record(), o.trials, o.params)
+            if o.traceback:
+                results.write_atomic(results.run_dir(self.exp, o.condition, o.seed)
+                                     / "error.txt", o.traceback)
+            self.statuses[(o.condition, o.seed)] = o.status
+        self.report.outcomes.extend(outcomes)
+        self.remaining -= 1
+
+    def close(self) -> Report:
+        """The combined CSVs and the final manifest (also after an interruption)."""
+        self.closed = True
+        max_trials = {c.name: c.config.stop.max_trials for c in self.spec.conditions}
+        results.write_combined(self.exp, self.names, max_trials)
+        self.report.wall_s = time.perf_counter() - self.t0
+        results.write_manifest(self.exp, {**self.manifest, "ended": _now(),
+                                          "wall_s": round(self.report.wall_s, 3),
+                                          "runs": _run_statuses(self.exp, self.names,
+                                                                self.statuses)})
+        self.report.summary = results.read_csv(self.exp / results.SUMMARY_FILE)
+        return self.report
+
+
+def execute_all(plans: Sequence[tuple[Spec, Sequence[Run]]], out: Path, *, workers: int = 1,
+                executor: str = "process", address: str | None = None, force: bool = False,
+                reporter: Reporter | None = None, argv: Sequence[str] = (),
+                batch_size: int | None = None, core: str | None = None,
+                workers_pool: Workers | None = None) -> Iterator[Report]:
+    """Run each (spec, runs) of ``plans`` into ``out/<spec.name>``, skipping finished runs;
+    yield each spec's :class:`Report` as its last batch finishes.
+
+    The batches of all the specs go to the workers in one queue, ordered by their longest
+    possible work first (:func:`make_batches`' order over all of them; stable, so the
+    specs' order breaks ties): no worker waits at the end of one spec while another spec
+    has runs to do. A spec's wall time counts from the start of the whole call.
+
+    ``workers_pool``: workers already started (by the CLI); otherwise they are started here.
+    Files, per spec: the resolved spec and the manifest first, then each run's folder as its
+    batch comes back, then the combined CSVs and the final manifest (also when interrupted).
+    A failing or diverging run is recorded and the sweep goes on.
     """
     if executor not in EXECUTORS:
         raise RunnerError(f"--executor: unknown {executor!r}; choose {' or '.join(EXECUTORS)}")
@@ -548,13 +632,15 @@ def execute(spec: Spec, runs: Sequence[Run], out: Path, *, workers: int = 1,
         raise RunnerError(f"--workers: must be >= 1, got {workers}")
     if executor == "dask":
         import_dask()
-    exp = check_out(out, spec, force)
+    jobs = [_Job(spec, runs, out, force) for spec, runs in plans]
+    queue = [(job, b) for job in jobs
+             for b in make_batches(job.pending, job.spec.root_seed, workers, batch_size, core)]
+    queue.sort(key=lambda jb: -_work_bound(jb[1].config) * len(jb[1].seeds))
+    batches = [replace(b, index=i, spec=job.spec.name) for i, (job, b) in enumerate(queue)]
+    owner = {b.index: job for b, (job, _) in zip(batches, queue, strict=True)}
+    for b in batches:
+        owner[b.index].batches.append(b)
     reporter = reporter or QuietReporter()
-    names = [c.name for c in spec.conditions]
-    done = {} if force else results.finished_runs(exp, names)
-    pending = [r for r in runs if (r.condition, r.seed) not in done]
-    batches = make_batches(pending, spec.root_seed, workers, batch_size, core)
-    report = Report(exp_dir=exp, skipped=len(runs) - len(pending))
     # Connect to (or start) the workers first: a bad --address writes nothing.
     if workers_pool is not None:
         workers_pool.reporter = reporter
@@ -562,38 +648,25 @@ def execute(spec: Spec, runs: Sequence[Run], out: Path, *, workers: int = 1,
     else:
         opened = open_executor(executor, workers, len(batches), address, reporter)
     with opened as pool:
-        if force and exp.exists():
-            shutil.rmtree(exp)
-        exp.mkdir(parents=True, exist_ok=True)
-        results.remove_stale_temps(exp)
-        results.write_atomic(exp / results.SPEC_FILE, spec.resolved_yaml())
-        started, t0 = _now(), time.perf_counter()
-        manifest = results.manifest(spec, argv=argv, started=started, workers=workers,
-                                    executor=executor)
-        statuses = {(r.condition, r.seed): "pending" for r in pending}
-        results.write_manifest(exp, {**manifest, "runs": _run_statuses(exp, names, statuses)})
-        reporter.start(spec, batches, report.skipped, min(workers, max(1, len(batches))),
-                       executor, exp)
         try:
+            for job in jobs:
+                job.open(argv, workers, executor)
+                reporter.start(job.spec, job.batches, job.report.skipped,
+                               min(workers, max(1, len(job.batches))), executor, job.exp)
+            for job in jobs:
+                if not job.batches:
+                    yield job.close()
             for batch, outcomes in _collect(pool, batches):
-                for o in outcomes:
-                    results.write_run(exp, o.record(), o.trials, o.params)
-                    if o.traceback:
-                        results.write_atomic(results.run_dir(exp, o.condition, o.seed)
-                                             / "error.txt", o.traceback)
-                    statuses[(o.condition, o.seed)] = o.status
-                report.outcomes.extend(outcomes)
+                job = owner[batch.index]
+                job.record(outcomes)
                 reporter.batch_done(batch, outcomes)
+                if job.remaining == 0:
+                    yield job.close()
         finally:
             reporter.finish()
-            max_trials = {c.name: c.config.stop.max_trials for c in spec.conditions}
-            results.write_combined(exp, names, max_trials)
-            report.wall_s = time.perf_counter() - t0
-            results.write_manifest(exp, {**manifest, "ended": _now(),
-                                         "wall_s": round(report.wall_s, 3),
-                                         "runs": _run_statuses(exp, names, statuses)})
-    report.summary = results.read_csv(exp / results.SUMMARY_FILE)
-    return report
+            for job in jobs:
+                if job.manifest and not job.closed:
+                    job.close()
 
 
 def _run_statuses(exp: Path, names: Sequence[str], statuses: dict[tuple[str, int], str]
