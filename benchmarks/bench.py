@@ -274,30 +274,40 @@ PAPER_LIMIT_S = 600.0
 PARALLEL_TARGET = 1.8
 
 
-def paper(workers: tuple[int, ...] = (1, 2)) -> str:
+def paper(workers: tuple[int, ...] = (1, 2), repeats: int = 2) -> str:
     """Target 3: wall time of ``hjbrl run`` on the whole paper at the shipped seeds, with 1
-    and 2 workers, each in a fresh process and a fresh results folder (a few minutes)."""
+    and 2 workers, each in a fresh process and a fresh results folder (several minutes).
+
+    The worker counts alternate (1, 2, 1, 2, ...) ``repeats`` times and each keeps its best
+    wall time: on a shared machine a single pair swings by 10% or more (seen here: 76 s and
+    93 s for the same 2-worker run), and alternating spreads slow spells over both sides.
+    Every measurement is printed."""
     import subprocess
     import sys
     import tempfile
 
-    walls = {}
-    for n in workers:
-        with tempfile.TemporaryDirectory() as out:
-            t0 = time.perf_counter()
-            subprocess.run([sys.executable, "-m", "hjbrl", "run", *PAPER_SPECS, "--out", out,
-                            "--workers", str(n), "--quiet"], check=False,
-                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-            walls[n] = time.perf_counter() - t0
-    lines = [f"the whole paper: hjbrl run {' '.join(PAPER_SPECS)} (shipped seeds)"]
-    for n, w in walls.items():
+    walls: dict[int, list[float]] = {n: [] for n in workers}
+    for _ in range(repeats):
+        for n in workers:
+            with tempfile.TemporaryDirectory() as out:
+                t0 = time.perf_counter()
+                subprocess.run([sys.executable, "-m", "hjbrl", "run", *PAPER_SPECS, "--out",
+                                out, "--workers", str(n), "--quiet"], check=False,
+                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                walls[n].append(time.perf_counter() - t0)
+    best = {n: min(w) for n, w in walls.items()}
+    lines = [f"the whole paper: hjbrl run {' '.join(PAPER_SPECS)} (shipped seeds; best of "
+             f"{repeats}, alternating)"]
+    for n, w in best.items():
         ok = w <= PAPER_LIMIT_S
+        every = ", ".join(f"{x:.1f}" for x in walls[n])
         lines.append(f"  {n} worker(s): {w:7.1f} s wall  (<= {PAPER_LIMIT_S:.0f} s: "
-                     f"{'MET' if ok else 'NOT MET'})")
-    if 1 in walls and 2 in walls:
-        ratio = walls[1] / walls[2]
+                     f"{'MET' if ok else 'NOT MET'}; each: {every} s)")
+    if 1 in best and 2 in best:
+        ratio = best[1] / best[2]
+        pairs = ", ".join(f"{a / b:.2f}x" for a, b in zip(walls[1], walls[2], strict=True))
         lines.append(f"  parallel speed-up, 2 workers / 1: {ratio:.2f}x  (>= {PARALLEL_TARGET}: "
-                     f"{'MET' if ratio >= PARALLEL_TARGET else 'NOT MET'})")
+                     f"{'MET' if ratio >= PARALLEL_TARGET else 'NOT MET'}; each pair: {pairs})")
     return "\n".join(lines)
 
 
@@ -306,7 +316,7 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--task", choices=TASKS)
     ap.add_argument("--method", choices=(*METHODS, "value-gradient", *RULES))
     ap.add_argument("--paper", action="store_true",
-                    help="also time the whole paper with 1 and 2 workers (minutes)")
+                    help="also time the whole paper with 1 and 2 workers, twice each (~8 min)")
     args = ap.parse_args(argv)
     print(run(args.task, args.method))
     if args.paper:

@@ -415,7 +415,8 @@ def bench(
                                                "vg-learned, actor-critic (default: all).")
                       ] = None,
     paper: Annotated[bool, typer.Option("--paper", help="Also time the whole paper "
-                                        "(fig5 ... fig10) with 1 and 2 workers: minutes."
+                                        "(fig5 ... fig10) with 1 and 2 workers, twice each, "
+                                        "alternating: about 8 minutes."
                                         )] = False,
 ) -> None:
     """Measure learning throughput (run-steps per second) against the straightforward
