@@ -162,6 +162,22 @@ def test_resume_skips_finished_runs_and_gives_the_same_bytes(tiny_spec, tmp_path
     assert result_files(whole.exp_dir) == result_files(rest.exp_dir)
 
 
+def test_a_resume_with_nothing_to_run_writes_nothing(tiny_spec, tmp_path):
+    """The manifest keeps the provenance (command, commit) of the run that made the results."""
+    first = _run(tiny_spec, tmp_path, workers=1, only=["discrete-ac"], seeds=1)
+    files = {p: (p.read_bytes(), p.stat().st_mtime_ns)
+             for p in sorted(first.exp_dir.rglob("*")) if p.is_file()}
+    again = _run(tiny_spec, tmp_path, workers=1, only=["discrete-ac"], seeds=1)
+    assert again.skipped == 1 and not again.outcomes
+    assert again.summary == first.summary and again.name == "tiny"
+    assert files == {p: (p.read_bytes(), p.stat().st_mtime_ns)
+                     for p in sorted(first.exp_dir.rglob("*")) if p.is_file()}
+    # a folder whose runs all finished but whose combining was cut short is finished now
+    (first.exp_dir / "summary.csv").unlink()
+    third = _run(tiny_spec, tmp_path, workers=1, only=["discrete-ac"], seeds=1)
+    assert third.summary == first.summary
+
+
 def test_a_changed_spec_is_refused_unless_forced(tiny_spec, tmp_path):
     _run(tiny_spec, tmp_path, workers=1, only=["discrete-ac"], seeds=1)
     changed = spec.load(str(tiny_spec), ["defaults.value.kappa=0.5"])

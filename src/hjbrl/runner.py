@@ -566,6 +566,17 @@ class _Job:
         self.manifest: dict[str, Any] = {}
         self.statuses: dict[tuple[str, int], str] = {}
         self.t0 = 0.0
+        self.untouched = self._finished_before()
+
+    def _finished_before(self) -> bool:
+        """Nothing to run, and an earlier call finished the folder (its final manifest and
+        combined files are there): then nothing is written, not even the manifest."""
+        if self.pending:
+            return False
+        manifest = results.read_manifest(self.exp)
+        return bool(manifest and manifest.get("ended")) and all(
+            (self.exp / f).is_file()
+            for f in (results.TRIALS_FILE, results.RUNS_FILE, results.SUMMARY_FILE))
 
     def open(self, argv: Sequence[str], workers: int, executor: str) -> None:
         """The folder, the resolved spec and the first manifest (every run pending)."""
@@ -650,11 +661,16 @@ def execute_all(plans: Sequence[tuple[Spec, Sequence[Run]]], out: Path, *, worke
     with opened as pool:
         try:
             for job in jobs:
-                job.open(argv, workers, executor)
+                if not job.untouched:
+                    job.open(argv, workers, executor)
                 reporter.start(job.spec, job.batches, job.report.skipped,
                                min(workers, max(1, len(job.batches))), executor, job.exp)
             for job in jobs:
-                if not job.batches:
+                if job.untouched:  # left as it is: its manifest keeps its provenance
+                    job.closed = True
+                    job.report.summary = results.read_csv(job.exp / results.SUMMARY_FILE)
+                    yield job.report
+                elif not job.batches:
                     yield job.close()
             for batch, outcomes in _collect(pool, batches):
                 job = owner[batch.index]
