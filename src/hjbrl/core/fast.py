@@ -41,7 +41,9 @@ network learns (no policy, physics or noise is computed: they would not be used)
 What differs from the reference is *how*, not *what* (docs/DEVIATIONS.md, "Speed"). In all
 continuous kernels the basis is evaluated on the same local window as the reference
 (``networks.tol``), but as a contraction of the window's weights with the one-dimensional
-factors rather than a materialized outer product, and only the window is touched.
+factors rather than a materialized outer product, and only the window is touched. The
+kernels run on borrowed views of their arrays (:func:`_borrow`, below), so that their many
+helper calls cost no atomic reference counting; that changes no arithmetic.
 
 :func:`_trial_plain` (no trace) is otherwise the reference's step: V and dV/dx are read
 afresh at every step, TD(0) and the residual gradient read V(x(t + dt - Delta-t)) from a
