@@ -3,6 +3,7 @@ installed ``hjbrl`` (including a SIGKILL mid-sweep and a resume)."""
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
 import signal
@@ -294,3 +295,29 @@ def test_resume_after_sigkill_gives_the_same_bytes(write_spec, tmp_path):
     reference = runner.execute(s, runner.plan(s), tmp_path / "reference", workers=2)
     assert result_files(out / "tiny") == result_files(reference.exp_dir)
     assert not list((out / "tiny").rglob(".*.tmp"))
+
+
+@needs_script
+def test_workers_exit_when_the_parent_is_killed(write_spec, tmp_path):
+    """SIGKILL of hjbrl alone (not its process group) leaves no orphan workers."""
+    psutil = pytest.importorskip("psutil")
+    path = write_spec(KILL, "kill.yaml")
+    out = tmp_path / "killed"
+    proc = subprocess.Popen([HJBRL, "run", str(path), "--out", str(out), "--workers", "2",
+                             "--quiet"], start_new_session=True, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+    deadline = time.monotonic() + 60
+    try:
+        while not list(out.glob("tiny/runs/*/seed_*/run.json")):
+            assert proc.poll() is None, "hjbrl exited before any run finished"
+            assert time.monotonic() < deadline, "no run finished within 60 s"
+            time.sleep(0.02)
+        children = psutil.Process(proc.pid).children(recursive=True)
+        assert children
+        proc.kill()
+        proc.wait()
+        _, alive = psutil.wait_procs(children, timeout=15)
+        assert not alive, f"orphans: {[p.pid for p in alive]}"
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(proc.pid, signal.SIGKILL)

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import importlib.util
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -296,8 +297,11 @@ def test_progress_messages_are_throttled(tiny_spec, monkeypatch, every, per_run)
     outcomes = runner.run_job(batch)
     if per_run == "trials":
         assert len(sink) == sum(len(o.trials["trial"]) for o in outcomes)
-    else:
-        assert [(run, trials) for _, run, trials, _ in sink] == [(0, 1), (1, 1)]
+    else:  # each run's first and last trials
+        last = [len(o.trials["trial"]) for o in outcomes]
+        assert min(last) > 1
+        assert [(run, trials) for _, run, trials, _ in sink] == [(0, 1), (0, last[0]),
+                                                                 (1, 1), (1, last[1])]
 
 
 def test_specs_run_together_give_the_bytes_of_specs_run_alone(tiny_spec, tmp_path):
@@ -327,3 +331,31 @@ def test_specs_run_together_give_the_bytes_of_specs_run_alone(tiny_spec, tmp_pat
     assert got[2:] == [(s.name, c.name) for s in (s1, s2) for c in s.conditions
                        for _ in range(2) if (s.name, c.name) != ("tiny2", "vg-exact")]
     assert sorted(b.index for b in order.batches) == list(range(16))
+
+
+def test_every_spec_folder_is_checked_before_any_is_written(tiny_spec, tmp_path, monkeypatch):
+    s = spec.load(str(tiny_spec))
+    other = spec.loads(tiny_spec.read_text(), sets=["name=tiny2"])
+    _run(tiny_spec, tmp_path, workers=1, only=["discrete-ac"], seeds=1)
+    mkstemp = runner.tempfile.mkstemp
+
+    def refuse_in_tiny(*args, dir=None, **kw):  # a folder that cannot be written
+        if Path(dir) == tmp_path / "tiny":
+            raise PermissionError(13, "Permission denied")
+        return mkstemp(*args, dir=dir, **kw)
+
+    monkeypatch.setattr(runner.tempfile, "mkstemp", refuse_in_tiny)
+    with pytest.raises(runner.RunnerError, match=r"cannot write in .*tiny: Permission"):
+        list(runner.execute_all([(other, runner.plan(other)), (s, runner.plan(s))],
+                                tmp_path, workers=1))
+    assert not (tmp_path / "tiny2").exists()
+
+
+def test_a_rerun_run_loses_the_error_of_its_earlier_attempt(tiny_spec, tmp_path):
+    first = _run(tiny_spec, tmp_path, workers=1, only=["discrete-ac"], seeds=1)
+    folder = results.run_dir(first.exp_dir, "discrete-ac", 0)
+    (folder / "run.json").unlink()  # as if the attempt had failed without finishing
+    (folder / "error.txt").write_text("BrokenProcessPool")
+    again = _run(tiny_spec, tmp_path, workers=1, only=["discrete-ac"], seeds=1)
+    assert len(again.outcomes) == 1 and not again.failures
+    assert not (folder / "error.txt").exists()

@@ -22,8 +22,10 @@ import hashlib
 import importlib
 import math
 import multiprocessing
+import multiprocessing.connection
 import os
 import shutil
+import signal
 import tempfile
 import threading
 import time
@@ -188,8 +190,20 @@ PROGRESS_EVERY_S = 0.2  # a run's progress reaches the parent at most this often
 
 
 def _init_worker(queue: Any) -> None:
+    """A worker process: its progress queue; it ignores Ctrl-C (the parent ends the
+    workers itself) and exits when the parent dies (SIGKILL leaves no orphans)."""
     global _QUEUE
     _QUEUE = queue
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    parent = multiprocessing.parent_process()
+    if parent is not None:
+        threading.Thread(target=_exit_with, args=(parent.sentinel,), daemon=True,
+                         name="hjbrl-parent-watch").start()
+
+
+def _exit_with(sentinel: int) -> None:
+    multiprocessing.connection.wait([sentinel])  # ready when the parent process is gone
+    os._exit(1)
 
 
 def run_job(batch: Batch) -> list[Outcome]:
@@ -202,11 +216,15 @@ def run_job(batch: Batch) -> list[Outcome]:
     last = [start] * len(seqs)
     sent = [-math.inf] * len(seqs)
 
+    stop = batch.config.stop
+
     def progress(i: int, trials: int, successes: int, offset: int = 0) -> None:
-        # every run's first trial, then at most one message per PROGRESS_EVERY_S: a message
-        # per trial would cost the parent (and so the other workers' core) real CPU time
+        # a run's first and last trials, in between at most one message per
+        # PROGRESS_EVERY_S: a message per trial would cost the parent (and so the other
+        # workers' core) real CPU time
         now = last[offset + i] = time.perf_counter()
-        if queue is not None and now - sent[offset + i] >= PROGRESS_EVERY_S:
+        final = successes >= stop.successes or trials >= stop.max_trials
+        if queue is not None and (final or now - sent[offset + i] >= PROGRESS_EVERY_S):
             sent[offset + i] = now
             queue.put((batch.index, offset + i, trials, successes))
 
@@ -410,6 +428,7 @@ class RichReporter(QuietReporter):
         self.tasks: dict[tuple[int, int], Any] = {}
         self.trials: dict[tuple[int, int], int] = {}
         self.overall: dict[str, Any] = {}  # a bar per spec
+        self.done: set[tuple[int, int]] = set()  # (batch, run) with results
         self.started = False
 
     def start(self, spec: Spec, batches: Sequence[Batch], skipped: int, workers: int,
@@ -436,6 +455,8 @@ class RichReporter(QuietReporter):
         with self.lock:
             b = self.batches[batch]
             key = (batch, run)
+            if key in self.done:  # a message that arrived after its batch's results
+                return
             stop = b.config.stop
             if key not in self.tasks:
                 self.tasks[key] = self.progress.add_task(
@@ -458,6 +479,7 @@ class RichReporter(QuietReporter):
         with self.lock:
             for i, o in enumerate(outcomes):
                 self._drop((batch.index, i))
+                self.done.add((batch.index, i))
                 self.trials[(batch.index, i)] = (0 if o.trials is None
                                                  else len(o.trials["trial"]))
             if batch.spec in self.overall:
@@ -497,6 +519,10 @@ def check_out(out: Path, spec: Spec, force: bool) -> Path:
         probe = probe.parent
     if not probe.is_dir():
         raise RunnerError(f"--out {out}: {probe} is not a folder")
+    if exp.exists() and not exp.is_dir():
+        raise RunnerError(f"--out {out}: {exp} is not a folder")
+    if exp.is_dir():  # the spec's own folder too: every spec is checked before any is written
+        probe = exp
     try:  # os.access is no proof (root, read-only mounts, /proc): try a temp file
         fd, tmp = tempfile.mkstemp(dir=probe, prefix=".hjbrl-probe-")
         os.close(fd)
@@ -598,9 +624,11 @@ class _Job:
         """A finished batch: each run's folder."""
         for o in outcomes:
             results.write_run(self.exp, o.record(), o.trials, o.params)
+            error = results.run_dir(self.exp, o.condition, o.seed) / "error.txt"
             if o.traceback:
-                results.write_atomic(results.run_dir(self.exp, o.condition, o.seed)
-                                     / "error.txt", o.traceback)
+                results.write_atomic(error, o.traceback)
+            else:  # from an earlier attempt of this run
+                error.unlink(missing_ok=True)
             self.statuses[(o.condition, o.seed)] = o.status
         self.report.outcomes.extend(outcomes)
         self.remaining -= 1
@@ -680,9 +708,10 @@ def execute_all(plans: Sequence[tuple[Spec, Sequence[Run]]], out: Path, *, worke
                     yield job.close()
         finally:
             reporter.finish()
-            for job in jobs:
-                if job.manifest and not job.closed:
-                    job.close()
+            with contextlib.ExitStack() as closing:  # every job, even if one close fails
+                for job in jobs:
+                    if job.manifest and not job.closed:
+                        closing.callback(job.close)
 
 
 def _run_statuses(exp: Path, names: Sequence[str], statuses: dict[tuple[str, int], str]
