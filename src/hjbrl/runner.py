@@ -663,7 +663,8 @@ def execute_all(plans: Sequence[tuple[Spec, Sequence[Run]]], out: Path, *, worke
     ``workers_pool``: workers already started (by the CLI); otherwise they are started here.
     Files, per spec: the resolved spec and the manifest first, then each run's folder as its
     batch comes back, then the combined CSVs and the final manifest (also when interrupted).
-    A failing or diverging run is recorded and the sweep goes on.
+    A failing or diverging run is recorded and the sweep goes on. A generator: nothing,
+    not even the checks of the arguments (RunnerError), happens before the first ``next``.
     """
     if executor not in EXECUTORS:
         raise RunnerError(f"--executor: unknown {executor!r}; choose {' or '.join(EXECUTORS)}")
