@@ -269,22 +269,31 @@ KILL = TINY.replace("duration: 1.0, success_time: 0.2", "duration: 4.0, success_
            .replace("max_trials: 2", "max_trials: 4")
 
 
-@needs_script
-def test_resume_after_sigkill_gives_the_same_bytes(write_spec, tmp_path):
-    path = write_spec(KILL, "kill.yaml")
-    out = tmp_path / "killed"
-    proc = subprocess.Popen([HJBRL, "run", str(path), "--out", str(out), "--workers", "1",
-                             "--quiet"], start_new_session=True, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL)
+def _start_until_a_run_finishes(path, out, workers):
+    """``hjbrl run`` in a session of its own, once its first run folder is finished."""
+    proc = subprocess.Popen([HJBRL, "run", str(path), "--out", str(out), "--workers",
+                             str(workers), "--quiet"], start_new_session=True,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.monotonic() + 60
     try:
         while not list(out.glob("tiny/runs/*/seed_*/run.json")):
             assert proc.poll() is None, "hjbrl exited before any run finished"
             assert time.monotonic() < deadline, "no run finished within 60 s"
             time.sleep(0.02)
-    finally:
-        os.killpg(proc.pid, signal.SIGKILL)  # the hjbrl process and its workers
+    except BaseException:
+        os.killpg(proc.pid, signal.SIGKILL)
         proc.wait()
+        raise
+    return proc
+
+
+@needs_script
+def test_resume_after_sigkill_gives_the_same_bytes(write_spec, tmp_path):
+    path = write_spec(KILL, "kill.yaml")
+    out = tmp_path / "killed"
+    proc = _start_until_a_run_finishes(path, out, workers=1)
+    os.killpg(proc.pid, signal.SIGKILL)  # the hjbrl process and its workers
+    proc.wait()
     finished = len(list(out.glob("tiny/runs/*/seed_*/run.json")))
     assert 0 < finished < 8, "the kill did not land mid-sweep"
     r = subprocess.run([HJBRL, "run", str(path), "--out", str(out), "--workers", "2"],
@@ -303,15 +312,8 @@ def test_workers_exit_when_the_parent_is_killed(write_spec, tmp_path):
     psutil = pytest.importorskip("psutil")
     path = write_spec(KILL, "kill.yaml")
     out = tmp_path / "killed"
-    proc = subprocess.Popen([HJBRL, "run", str(path), "--out", str(out), "--workers", "2",
-                             "--quiet"], start_new_session=True, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL)
-    deadline = time.monotonic() + 60
+    proc = _start_until_a_run_finishes(path, out, workers=2)
     try:
-        while not list(out.glob("tiny/runs/*/seed_*/run.json")):
-            assert proc.poll() is None, "hjbrl exited before any run finished"
-            assert time.monotonic() < deadline, "no run finished within 60 s"
-            time.sleep(0.02)
         children = psutil.Process(proc.pid).children(recursive=True)
         assert children
         proc.kill()

@@ -252,9 +252,7 @@ def trials_csv(condition: str, seed: int, trials: Mapping[str, Any]) -> str:
         values = arr.tolist()  # Python bool / int / float, as .item()
         cells.append(list(map(repr, values)) if arr.dtype.kind == "f"  # as format_value
                      else [format_value(v) for v in values])
-    if len({len(col) for col in cells}) > 1:
-        raise ValueError("the run's trial columns differ in length")
-    lines = [",".join((prefix, *row)) for row in zip(*cells, strict=True)]
+    lines = [",".join((prefix, *row)) for row in zip(*cells, strict=True)]  # equal lengths
     return ",".join(TRIALS_COLUMNS) + "\n" + "".join(line + "\n" for line in lines)
 
 

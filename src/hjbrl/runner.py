@@ -141,17 +141,23 @@ def make_batches(runs: Sequence[Run], root_seed: int, workers: int,
             else:
                 size = max(1, math.ceil(len(runs) / workers))
         chunks.extend((condition, group[i:i + size]) for i in range(0, len(group), size))
-    chunks.sort(key=lambda c: -_work_bound(c[1][0].config) * len(c[1]))
-    return [Batch(index=i, condition=condition, config=chunk[0].config,
-                  seeds=tuple(r.seed for r in chunk),
-                  entropy=tuple(seed_entropy(root_seed, condition, r.seed) for r in chunk),
-                  core=core or DEFAULT_CORE)
-            for i, (condition, chunk) in enumerate(chunks)]
+    batches = [Batch(index=0, condition=condition, config=chunk[0].config,
+                     seeds=tuple(r.seed for r in chunk),
+                     entropy=tuple(seed_entropy(root_seed, condition, r.seed) for r in chunk),
+                     core=core or DEFAULT_CORE)
+               for condition, chunk in chunks]
+    batches.sort(key=_most_work_first)
+    return [replace(b, index=i) for i, b in enumerate(batches)]
 
 
 def _work_bound(cfg: Any) -> float:
     """The most control steps a run of ``cfg`` can take: max_trials x duration / dt."""
     return cfg.stop.max_trials * cfg.trial.duration / cfg.trial.dt
+
+
+def _most_work_first(batch: Batch) -> float:
+    """Sort key: the batch's most possible control steps, largest first."""
+    return -_work_bound(batch.config) * len(batch.seeds)
 
 
 # ---------------------------------------------------------------------------------------
@@ -633,6 +639,13 @@ class _Job:
         self.report.outcomes.extend(outcomes)
         self.remaining -= 1
 
+    def as_found(self) -> Report:
+        """The report of an untouched folder: nothing is written, so its manifest keeps
+        the provenance of the call that made the results."""
+        self.closed = True
+        self.report.summary = results.read_csv(self.exp / results.SUMMARY_FILE)
+        return self.report
+
     def close(self) -> Report:
         """The combined CSVs and the final manifest (also after an interruption)."""
         self.closed = True
@@ -675,7 +688,7 @@ def execute_all(plans: Sequence[tuple[Spec, Sequence[Run]]], out: Path, *, worke
     jobs = [_Job(spec, runs, out, force) for spec, runs in plans]
     queue = [(job, b) for job in jobs
              for b in make_batches(job.pending, job.spec.root_seed, workers, batch_size, core)]
-    queue.sort(key=lambda jb: -_work_bound(jb[1].config) * len(jb[1].seeds))
+    queue.sort(key=lambda jb: _most_work_first(jb[1]))
     batches = [replace(b, index=i, spec=job.spec.name) for i, (job, b) in enumerate(queue)]
     owner = {b.index: job for b, (job, _) in zip(batches, queue, strict=True)}
     for b in batches:
@@ -695,10 +708,8 @@ def execute_all(plans: Sequence[tuple[Spec, Sequence[Run]]], out: Path, *, worke
                 reporter.start(job.spec, job.batches, job.report.skipped,
                                min(workers, max(1, len(job.batches))), executor, job.exp)
             for job in jobs:
-                if job.untouched:  # left as it is: its manifest keeps its provenance
-                    job.closed = True
-                    job.report.summary = results.read_csv(job.exp / results.SUMMARY_FILE)
-                    yield job.report
+                if job.untouched:
+                    yield job.as_found()
                 elif not job.batches:
                     yield job.close()
             for batch, outcomes in _collect(pool, batches):
